@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB OTMSOIL_BENCH_SOURCES CONFIGURE_DEPENDS *.cpp)
+add_executable(otmsoil_bench ${OTMSOIL_BENCH_SOURCES})
+target_compile_options(otmsoil_bench PRIVATE ${OTMSOIL_WARNINGS} ${OTMSOIL_OPT})
+target_link_libraries(otmsoil_bench PRIVATE otmsoil_core benchmark::benchmark)
+set_target_properties(otmsoil_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,33 @@
+#include "core/state.hpp"
+
+namespace otm {
+
+void Nodes::resize(std::size_t n) {
+  count = n;
+  for (Array* a : {&x, &y, &x0, &y0, &ux, &uy, &wx, &wy, &vx, &vy, &wvx, &wvy, &ax, &ay, &wax,
+                   &way, &dux, &duy, &dwx, &dwy, &mass_mixture, &mass_water, &mass_water_over_n,
+                   &drag}) {
+    a->assign(n, 0.0);
+  }
+  for (int d = 0; d < 4; ++d) {
+    force[d].assign(n, 0.0);
+    external_force[d].assign(n, 0.0);
+    reaction[d].assign(n, 0.0);
+    constraint[d].assign(n, Constraint::free);
+    prescribed_index[d].assign(n, -1);
+  }
+}
+
+void Points::resize(std::size_t n) {
+  count = n;
+  for (Array* a : {&x, &y, &x0, &y0, &volume, &volume0, &Fxy, &Fyx, &J, &porosity, &porosity0,
+                   &density, &permeability, &pore_pressure, &pore_pressure0, &sxx, &syy, &szz,
+                   &sxy, &div_w, &lambda_x, &lambda_y}) {
+    a->assign(n, 0.0);
+  }
+  Fxx.assign(n, 1.0);
+  Fyy.assign(n, 1.0);
+  J.assign(n, 1.0);
+}
+
+}  // namespace otm

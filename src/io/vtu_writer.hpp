@@ -1,0 +1,54 @@
+// ParaView output through VTK: a series of zlib-compressed binary VTU files and a PVD
+// collection that gives each frame its physical time. The PVD is rewritten after every
+// frame, so it stays valid if a run stops early.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace otm {
+
+// A named field on the series' points: 1 component (scalar), 3 (vector; pass the in-plane
+// x, y and a zero z) or 9 (tensor, row-major). Each pointer addresses `count` doubles.
+struct FieldView {
+  std::string name;
+  std::vector<const double*> components;
+};
+
+class VtuSeries {
+ public:
+  // Writes <directory>/<basename>.pvd and frames <directory>/<basename>/<basename>_NNNNNN.vtu.
+  VtuSeries(std::string directory, std::string basename);
+  ~VtuSeries();
+
+  // One frame. Points at (x[i], y[i], 0). With `triangles` the cells are those triangles
+  // (node output); without, every point is a VTK_VERTEX cell (material points).
+  void write(double time, std::size_t count, const double* x, const double* y,
+             const std::vector<FieldView>& fields,
+             const std::vector<std::array<int, 3>>* triangles = nullptr);
+
+  std::size_t frames() const { return times_.size(); }
+
+ private:
+  void write_pvd() const;
+  std::string directory_, basename_;
+  std::vector<double> times_;
+  std::vector<std::string> files_;
+};
+
+// probes.csv: header "time,<columns>", one row per call, full precision.
+class CsvTable {
+ public:
+  CsvTable(const std::string& path, const std::vector<std::string>& columns);
+  ~CsvTable();
+  void row(double time, const std::vector<double>& values);
+  void flush();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace otm
