@@ -1,1 +1,103 @@
-int main() { return 0; }
+// otmsoil: explicit OTM-LME solver for the fully dynamic u-w Biot equations of saturated soils
+// at large strain, 2D plane strain.
+//
+//   otmsoil run SCENE.json [--out DIR] [--threads N] [--set key.path=value ...]
+//   otmsoil check SCENE.json [--set key.path=value ...]
+//
+// `run` writes points.pvd / nodes.pvd (open in ParaView), probes.csv and summary.json into
+// DIR (default output/<scene name>). `check` validates the scene and prints the derived
+// quantities and time step without running. Exit codes: 0 ok, 1 I/O or internal error,
+// 2 bad input, 3 run stopped (unstable or numerical failure). The scene format is in
+// input/README.md.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+#include "solver/run.hpp"
+
+namespace {
+
+void usage(std::FILE* to) {
+  std::fputs(
+      "usage: otmsoil run SCENE.json [--out DIR] [--threads N] [--set key.path=value ...]\n"
+      "       otmsoil check SCENE.json [--set key.path=value ...]\n",
+      to);
+}
+
+struct CommandLine {
+  std::string command, scene, out;
+  int threads = 0;
+  std::vector<std::string> overrides;
+};
+
+// Throws otm::SceneError for a malformed command line.
+CommandLine parse(int argc, char** argv) {
+  CommandLine c;
+  if (argc < 3) throw otm::SceneError("otmsoil: missing command or scene file");
+  c.command = argv[1];
+  if (c.command != "run" && c.command != "check") {
+    throw otm::SceneError("otmsoil: unknown command \"" + c.command + "\"; allowed: run, check");
+  }
+  c.scene = argv[2];
+  for (int i = 3; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw otm::SceneError("otmsoil: " + arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--out" && c.command == "run") {
+      c.out = value();
+    } else if (arg == "--threads" && c.command == "run") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (*end != '\0' || n < 1 || n > 1024) {
+        throw otm::SceneError("otmsoil: --threads: \"" + v + "\"; allowed: an integer >= 1");
+      }
+      c.threads = static_cast<int>(n);
+    } else if (arg == "--set") {
+      c.overrides.push_back(value());
+    } else {
+      throw otm::SceneError("otmsoil: unknown option \"" + arg + "\"");
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+    usage(stdout);
+    return otm::kExitOk;
+  }
+  try {
+    const CommandLine cl = parse(argc, argv);
+    const otm::Scene scene = otm::load_scene(cl.scene, cl.overrides);
+    if (cl.command == "check") {
+      std::cout << otm::check_report(scene);
+      return otm::kExitOk;
+    }
+    otm::RunOptions options;
+    options.output_dir = cl.out;
+    options.threads = cl.threads;
+    const otm::RunResult r = otm::run_scene(scene, options);
+    if (r.exit_code != otm::kExitOk) {
+      std::fprintf(stderr, "otmsoil: %s\n", r.message.c_str());
+    } else {
+      std::fprintf(stderr, "otmsoil: %s: %ld steps to t = %g s; output in %s\n",
+                   r.status.c_str(), r.steps, r.time, r.output_dir.c_str());
+    }
+    return r.exit_code;
+  } catch (const otm::SceneError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    if (argc < 3) usage(stderr);
+    return otm::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "otmsoil: error: %s\n", e.what());
+    return otm::kExitFailure;
+  }
+}

@@ -11,7 +11,8 @@
 namespace otm {
 
 // A named field on the series' points: 1 component (scalar), 3 (vector; pass the in-plane
-// x, y and a zero z) or 9 (tensor, row-major). Each pointer addresses `count` doubles.
+// x, y and a zero z) or 9 (tensor, row-major). Each pointer addresses `count` doubles;
+// a null pointer writes zeros for that component (e.g. the z of an in-plane vector).
 struct FieldView {
   std::string name;
   std::vector<const double*> components;

@@ -1,0 +1,407 @@
+#include "core/lme.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+namespace otm {
+
+double LmeSettings::support_radius() const {
+  return spacing * std::sqrt(-std::log(tolerance) / gamma);
+}
+
+namespace {
+
+std::string failure_message(std::size_t point, double x, double y, const std::string& why) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "LME shape functions failed at material point " << point << " at (" << x << ", " << y
+    << "): " << why;
+  return s.str();
+}
+
+}  // namespace
+
+LmeFailure::LmeFailure(std::size_t point_index, double point_x, double point_y,
+                       const std::string& why)
+    : std::runtime_error(failure_message(point_index, point_x, point_y, why)),
+      point(point_index),
+      x(point_x),
+      y(point_y) {}
+
+namespace {
+
+enum class Outcome { converged, no_neighbours, singular, not_converged };
+
+// Backtracking halvings of a Newton step before giving up (reference §6.1 safeguard).
+constexpr int kMaxHalvings = 8;
+// Largest change of an exponent lambda . d_a in one step. Far from the solution (cold start
+// at large gamma, J tiny) the Newton step can be ~1e6 times too long, beyond the reach of a
+// few halvings; normal steps change the exponents by O(1) and are not affected.
+constexpr double kMaxExponentStep = 20.0;
+// J counts as positive definite when det J > kDetTolerance * Jxx * Jyy (<= Jxx Jyy always):
+// scale-free, so that the strongly anisotropic J near a boundary is accepted.
+constexpr double kDetTolerance = 1e-12;
+// Below this Newton decrement r.J^-1.r (twice the predicted decrease of log Z) the full step
+// is accepted without the safeguard: |r| and log Z no longer decrease reliably in floating
+// point there (the reference's stall near 1e-10), and Newton converges quadratically.
+constexpr double kFullStepDecrement = 1e-10;
+// Largest exponent change |dl . (d_a - r)| of the final linearised correction: its error
+// relative to a full Newton step is O(kMaxCorrection^2).
+constexpr double kMaxCorrection = 1e-6;
+
+// Gradient r and Hessian J of log Z (reference §6.1) at one multiplier.
+struct Moments {
+  double rx, ry;
+  double jxx, jxy, jyy;
+  double log_z;
+  double inv_z;  // 1 / sum of the weights below
+  double r2() const { return rx * rx + ry * ry; }
+  double det() const { return jxx * jyy - jxy * jxy; }
+  bool positive_definite() const {
+    return jxx > 0.0 && jyy > 0.0 && det() > kDetTolerance * jxx * jyy;
+  }
+};
+
+// exp(x) for x <= 0 (the exponents after subtracting their maximum), branch-free so that the
+// loops over the neighbours vectorise (std::exp does not): round(x / ln 2) by the 1.5 * 2^52
+// shifter, Cody-Waite reduction to |r| <= ln(2)/2, Taylor polynomial to r^13 (remainder
+// < 1e-17), scaling by 2^n through the exponent bits. Relative error ~2 ulp; arguments below
+// -708 give exp(-708), a weight below 1e-307 of the largest one. NaN stays NaN.
+inline double exp_nonpositive(double x) {
+  constexpr double kLog2e = 1.4426950408889634;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01;  // 32 bits: n * kLn2Hi is exact
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;
+  constexpr double kShifter = 6755399441055744.0;  // 1.5 * 2^52
+  x = x < -708.0 ? -708.0 : x;
+  const double t = x * kLog2e + kShifter;  // n = round(x log2 e) in the low mantissa bits
+  const double n = t - kShifter;
+  const double r = (x - n * kLn2Hi) - n * kLn2Lo;
+  double p = 1.0 / 6227020800.0;  // 1/13!
+  p = p * r + 1.0 / 479001600.0;
+  p = p * r + 1.0 / 39916800.0;
+  p = p * r + 1.0 / 3628800.0;
+  p = p * r + 1.0 / 362880.0;
+  p = p * r + 1.0 / 40320.0;
+  p = p * r + 1.0 / 5040.0;
+  p = p * r + 1.0 / 720.0;
+  p = p * r + 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r + 1.0;
+  std::uint64_t bits;
+  std::memcpy(&bits, &t, sizeof bits);
+  bits = (bits + 1023u) << 52;  // the low 12 bits of n + 1023 become the exponent of 2^n
+  double scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return p * scale;
+}
+
+// Writes the unnormalised weights w_a = exp(f_a - max f) into w, f_a = -beta |d_a|^2 +
+// lambda . d_a, and returns the moments at lambda.
+inline Moments evaluate(const double* __restrict dx, const double* __restrict dy, int count,
+                        double beta, double lx, double ly, double* __restrict w) {
+  double f_max = -std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(max : f_max)
+  for (int i = 0; i < count; ++i) {
+    const double f = lx * dx[i] + ly * dy[i] - beta * (dx[i] * dx[i] + dy[i] * dy[i]);
+    w[i] = f;
+    f_max = f > f_max ? f : f_max;
+  }
+  double z = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
+#pragma omp simd reduction(+ : z, sx, sy, sxx, sxy, syy)
+  for (int i = 0; i < count; ++i) {
+    const double e = exp_nonpositive(w[i] - f_max);
+    w[i] = e;
+    const double ex = e * dx[i];
+    const double ey = e * dy[i];
+    z += e;
+    sx += ex;
+    sy += ey;
+    sxx += ex * dx[i];
+    sxy += ex * dy[i];
+    syy += ey * dy[i];
+  }
+  Moments m;
+  m.inv_z = 1.0 / z;
+  m.rx = sx * m.inv_z;
+  m.ry = sy * m.inv_z;
+  m.jxx = sxx * m.inv_z - m.rx * m.rx;
+  m.jxy = sxy * m.inv_z - m.rx * m.ry;
+  m.jyy = syy * m.inv_z - m.ry * m.ry;
+  m.log_z = f_max + std::log(z);
+  return m;
+}
+
+struct Newton {
+  Outcome outcome;
+  int iterations;
+  double step_x = 0.0, step_y = 0.0;  // on convergence: the remaining Newton step -J^-1 r
+};
+
+// Safeguarded Newton iteration on log Z from lambda (updated in place). On convergence, w and
+// m hold the weights and moments at the final lambda.
+Newton newton(const double* dx, const double* dy, int count, double beta, double max_distance,
+              double tolerance2, int max_iterations, double& lx, double& ly, double* w,
+              Moments& m) {
+  if (!std::isfinite(lx) || !std::isfinite(ly)) return {Outcome::not_converged, 0};
+  m = evaluate(dx, dy, count, beta, lx, ly, w);
+  for (int iteration = 0;; ++iteration) {
+    if (!m.positive_definite()) return {Outcome::singular, iteration};
+    const double r2 = m.r2();
+    const double inv_det = 1.0 / m.det();
+    const double step_x = -(m.jyy * m.rx - m.jxy * m.ry) * inv_det;
+    const double step_y = -(m.jxx * m.ry - m.jxy * m.rx) * inv_det;
+    const double step_length = std::sqrt(step_x * step_x + step_y * step_y);
+    // Converged: |r| below the tolerance (reference §6.1), and the remaining step small
+    // enough for the final linearised correction. The second test only binds within ~1e-10 h
+    // of the hull's boundary, where J ~ |r| -> 0 and lambda runs off to infinity: a point
+    // exactly on the boundary then fails instead of returning O(1) gradient errors.
+    if (r2 < tolerance2 && step_length * (max_distance + std::sqrt(r2)) <= kMaxCorrection) {
+      return {Outcome::converged, iteration, step_x, step_y};
+    }
+    if (iteration >= max_iterations) return {Outcome::not_converged, iteration};
+    const bool full_step = -(m.rx * step_x + m.ry * step_y) < kFullStepDecrement;
+    double t = std::min(1.0, kMaxExponentStep / (step_length * max_distance));
+    for (int halving = 0;; ++halving) {
+      const Moments trial = evaluate(dx, dy, count, beta, lx + t * step_x, ly + t * step_y, w);
+      if (full_step || trial.r2() < r2 || trial.log_z < m.log_z) {
+        m = trial;
+        break;
+      }
+      if (halving == kMaxHalvings) return {Outcome::not_converged, iteration + 1};
+      t *= 0.5;
+    }
+    lx += t * step_x;
+    ly += t * step_y;
+  }
+}
+
+struct Solution {
+  Outcome outcome;
+  int iterations;
+};
+
+Solution solve_lme(double x, double y, const double* nx, const double* ny, int count,
+                   const LmeSettings& settings, double lambda[2], double* N, double* dNdx,
+                   double* dNdy) {
+  if (count <= 0) return {Outcome::no_neighbours, 0};
+  // d_a = x - x_a lives in the gradient arrays until the gradients overwrite it.
+  double* __restrict dx = dNdx;
+  double* __restrict dy = dNdy;
+  double max_distance2 = 0.0;
+  for (int i = 0; i < count; ++i) {
+    dx[i] = x - nx[i];
+    dy[i] = y - ny[i];
+    max_distance2 = std::max(max_distance2, dx[i] * dx[i] + dy[i] * dy[i]);
+  }
+  const double max_distance = std::sqrt(max_distance2);
+  const double beta = settings.beta();
+  const double tolerance = settings.newton_tolerance * settings.spacing;
+  const double tolerance2 = tolerance * tolerance;
+
+  double lx = lambda[0], ly = lambda[1];
+  Moments m;
+  Newton result =
+      newton(dx, dy, count, beta, max_distance, tolerance2, settings.max_iterations, lx, ly, N, m);
+  int iterations = result.iterations;
+  if (result.outcome != Outcome::converged && (lambda[0] != 0.0 || lambda[1] != 0.0)) {
+    lx = ly = 0.0;  // a stale warm start: retry once from the cold start
+    result = newton(dx, dy, count, beta, max_distance, tolerance2, settings.max_iterations, lx, ly,
+                    N, m);
+    iterations += result.iterations;
+  }
+  if (result.outcome != Outcome::converged) return {result.outcome, iterations};
+
+  // Final Newton correction linearised in the weights, p_a <- p_a (1 + dl . (d_a - r)) with
+  // dl = -J^-1 r: being linear in p it makes sum p_a = 1 and r = 0 exact up to round-off (not
+  // just below the Newton tolerance), and with them the consistency of the gradients, sum
+  // grad p_a = -J^-1 r = 0 and sum x_a (x) grad p_a = I (error ~ |x| |r| / |J| otherwise).
+  // No exponential needed; the change of p is O(|dl d|^2) from the exact next iterate.
+  const double dlx = result.step_x, dly = result.step_y;
+  const double shift = dlx * m.rx + dly * m.ry;
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
+#pragma omp simd reduction(+ : sx, sy, sxx, sxy, syy)
+  for (int i = 0; i < count; ++i) {
+    const double p = N[i] * m.inv_z * (1.0 + dlx * dx[i] + dly * dy[i] - shift);
+    N[i] = p;
+    const double px = p * dx[i], py = p * dy[i];
+    sx += px;
+    sy += py;
+    sxx += px * dx[i];
+    sxy += px * dy[i];
+    syy += py * dy[i];
+  }
+  lx += dlx;
+  ly += dly;
+
+  // grad p_a = -p_a J^-1 d_a with J of the final p.
+  const double jxx = sxx - sx * sx, jxy = sxy - sx * sy, jyy = syy - sy * sy;
+  const double det = jxx * jyy - jxy * jxy;
+  if (!(jxx > 0.0 && jyy > 0.0 && det > kDetTolerance * jxx * jyy)) {
+    return {Outcome::singular, iterations};
+  }
+  const double inv_det = 1.0 / det;
+  const double ixx = jyy * inv_det, ixy = -jxy * inv_det, iyy = jxx * inv_det;
+  for (int i = 0; i < count; ++i) {
+    const double p = N[i];
+    const double d_x = dx[i], d_y = dy[i];
+    dNdx[i] = -p * (ixx * d_x + ixy * d_y);
+    dNdy[i] = -p * (ixy * d_x + iyy * d_y);
+  }
+  lambda[0] = lx;
+  lambda[1] = ly;
+  return {Outcome::converged, iterations};
+}
+
+const char* describe(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::no_neighbours:
+      return "no neighbour nodes within the support radius";
+    case Outcome::singular:
+      return "outside the convex hull of its neighbours (Newton: J not positive definite)";
+    case Outcome::not_converged:
+      return "outside the convex hull of its neighbours, or on its boundary (Newton did not "
+             "converge)";
+    case Outcome::converged:
+      break;
+  }
+  return "converged";
+}
+
+// Per-thread scratch of compute_shape_table, reused across calls.
+struct ReconnectScratch {
+  std::vector<int> neighbours;   // one query result
+  std::vector<int> point_nodes;  // the thread's points' neighbour lists, concatenated
+  std::vector<double> nx, ny;    // gathered neighbour positions of one point
+};
+
+ReconnectScratch& reconnect_scratch() {
+  static thread_local ReconnectScratch scratch;
+  return scratch;
+}
+
+}  // namespace
+
+int lme_shape_functions(double x, double y, const double* nx, const double* ny, int count,
+                        const LmeSettings& settings, double lambda[2], double* N, double* dNdx,
+                        double* dNdy) {
+  const Solution s = solve_lme(x, y, nx, ny, count, settings, lambda, N, dNdx, dNdy);
+  return s.outcome == Outcome::converged ? s.iterations : -1;
+}
+
+void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& search,
+                         const LmeSettings& settings, ShapeTable& table) {
+  if (!(settings.gamma > 0.0) || !(settings.spacing > 0.0) || !(settings.tolerance > 0.0) ||
+      !(settings.tolerance < 1.0)) {
+    throw std::invalid_argument("compute_shape_table: invalid LME settings");
+  }
+  if (search.radius() < settings.support_radius() * (1.0 - 1e-12)) {
+    throw std::invalid_argument(
+        "compute_shape_table: the neighbour search radius is smaller than the LME support radius");
+  }
+  const std::size_t np = points.count;
+  if (points.x.size() != np || points.y.size() != np || points.lambda_x.size() != np ||
+      points.lambda_y.size() != np) {
+    throw std::invalid_argument("compute_shape_table: point arrays do not match points.count");
+  }
+  if (np > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw std::invalid_argument("compute_shape_table: too many points for int offsets");
+  }
+  search.update(nodes.x, nodes.y);
+
+  table.offset.resize(np + 1);
+  table.offset[0] = 0;
+  bool too_many_entries = false;
+  std::size_t failed_point = np;  // lowest failing point, np if none
+  Outcome failure = Outcome::converged;
+  const auto record_failure = [&](std::size_t p, Outcome why) {
+#pragma omp critical(otm_lme_failure)
+    if (p < failed_point) {
+      failed_point = p;
+      failure = why;
+    }
+  };
+
+  // Pass 1 queries the neighbours (kept per thread) and counts them, the prefix sum gives the
+  // offsets, pass 2 solves each point's LME straight into its slice of the table. Each thread
+  // takes one contiguous block of points in both passes (a static schedule, spelt out because
+  // pass 2 reads back the thread's own lists), so the table does not depend on the threads.
+#pragma omp parallel
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t begin = np * thread / threads;
+    std::size_t end = np * (thread + 1) / threads;
+    ReconnectScratch& scratch = reconnect_scratch();
+    scratch.point_nodes.clear();
+    for (std::size_t p = begin; p < end; ++p) {
+      search.query(points.x[p], points.y[p], scratch.neighbours);
+      if (scratch.neighbours.empty()) record_failure(p, Outcome::no_neighbours);
+      scratch.point_nodes.insert(scratch.point_nodes.end(), scratch.neighbours.begin(),
+                                 scratch.neighbours.end());
+      table.offset[p + 1] = static_cast<int>(scratch.neighbours.size());
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      long long total = 0;
+      for (std::size_t p = 0; p < np; ++p) {
+        total += table.offset[p + 1];
+        if (total > std::numeric_limits<int>::max()) break;
+        table.offset[p + 1] = static_cast<int>(total);
+      }
+      too_many_entries = total > std::numeric_limits<int>::max();
+      if (!too_many_entries) {
+        const std::size_t entries = static_cast<std::size_t>(total);
+        table.node.resize(entries);
+        table.N.resize(entries);
+        table.dNdx.resize(entries);
+        table.dNdy.resize(entries);
+      }
+    }  // implicit barrier
+    if (too_many_entries) end = begin;
+    const int* list = scratch.point_nodes.data();
+    for (std::size_t p = begin; p < end; ++p) {
+      const int first = table.offset[p];
+      const int count = table.offset[p + 1] - first;
+      scratch.nx.resize(static_cast<std::size_t>(count));
+      scratch.ny.resize(static_cast<std::size_t>(count));
+      for (int i = 0; i < count; ++i) {
+        const int a = list[i];
+        table.node[first + i] = a;
+        scratch.nx[i] = nodes.x[a];
+        scratch.ny[i] = nodes.y[a];
+      }
+      list += count;
+      if (count == 0) continue;
+      double lambda[2] = {points.lambda_x[p], points.lambda_y[p]};
+      const Solution s =
+          solve_lme(points.x[p], points.y[p], scratch.nx.data(), scratch.ny.data(), count, settings,
+                    lambda, &table.N[first], &table.dNdx[first], &table.dNdy[first]);
+      if (s.outcome != Outcome::converged) {
+        record_failure(p, s.outcome);
+        continue;
+      }
+      points.lambda_x[p] = lambda[0];
+      points.lambda_y[p] = lambda[1];
+    }
+  }
+  if (too_many_entries) {
+    throw std::length_error("compute_shape_table: too many table entries for int offsets");
+  }
+  if (failed_point < np) {
+    throw LmeFailure(failed_point, points.x[failed_point], points.y[failed_point],
+                     describe(failure));
+  }
+  table.build_transpose(nodes.x.size());
+}
+
+}  // namespace otm

@@ -1,0 +1,148 @@
+#include "solver/critical_dt.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+#include "core/reduce.hpp"
+#include "physics/mixture.hpp"
+
+namespace otm {
+
+namespace {
+
+// Deterministic pseudo-random start vector in [-1, 1].
+double start_value(std::size_t node, int dof) {
+  std::uint64_t z = node * 4 + static_cast<std::uint64_t>(dof) + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+// y = K x: the linearised internal forces of a nodal field x (u and w parts).
+void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<Array, 4>& y,
+                     Array& sxx, Array& syy, Array& sxy, Array& sp) {
+  const Points& p = m.points;
+  const ShapeTable& s = m.shape;
+  const long np = static_cast<long>(p.count), nn = static_cast<long>(m.nodes.count);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < np; ++i) {
+    double gxx = 0.0, gxy = 0.0, gyx = 0.0, gyy = 0.0, div_w = 0.0;
+    for (int e = s.offset[i]; e < s.offset[i + 1]; ++e) {
+      const int a = s.node[e];
+      const double nx = s.dNdx[e], ny = s.dNdy[e];
+      gxx += x[kUx][a] * nx;
+      gxy += x[kUx][a] * ny;
+      gyx += x[kUy][a] * nx;
+      gyy += x[kUy][a] * ny;
+      div_w += x[kWx][a] * nx + x[kWy][a] * ny;
+    }
+    const IsotropicTangent c =
+        tangent(m.material, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]});
+    const double Q = storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
+    const double trace = gxx + gyy, exy = 0.5 * (gxy + gyx);
+    const double fluid = Q * (trace + div_w);  // -delta p
+    const double V = p.volume[i];
+    sxx[i] = V * (c.lambda * trace + 2.0 * c.mu * gxx + fluid);
+    syy[i] = V * (c.lambda * trace + 2.0 * c.mu * gyy + fluid);
+    sxy[i] = V * 2.0 * c.mu * exy;
+    sp[i] = V * fluid;
+  }
+#pragma omp parallel for schedule(static)
+  for (long a = 0; a < nn; ++a) {
+    double ux = 0.0, uy = 0.0, wx = 0.0, wy = 0.0;
+    for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
+      const int e = s.node_entry[k], i = s.node_entry_point[k];
+      const double nx = s.dNdx[e], ny = s.dNdy[e];
+      ux += sxx[i] * nx + sxy[i] * ny;
+      uy += sxy[i] * nx + syy[i] * ny;
+      wx += sp[i] * nx;
+      wy += sp[i] * ny;
+    }
+    y[kUx][a] = ux;
+    y[kUy][a] = uy;
+    y[kWx][a] = wx;
+    y[kWy][a] = wy;
+  }
+}
+
+bool is_free(const Nodes& n, int d, std::size_t a) {
+  return n.constraint[d][a] != Constraint::prescribed && n.mass_mixture[a] > 0.0;
+}
+
+}  // namespace
+
+double CriticalTimeStep::estimate(const Model& m, int iterations) {
+  const Nodes& n = m.nodes;
+  const std::size_t nn = n.count, np = m.points.count;
+  if (vector_[0].size() != nn) {
+    for (int d = 0; d < 4; ++d) {
+      vector_[d].resize(nn);
+      for (std::size_t a = 0; a < nn; ++a) vector_[d][a] = start_value(a, d);
+    }
+  }
+  std::array<Array, 4> y;
+  for (auto& v : y) v.assign(nn, 0.0);
+  Array sxx(np), syy(np), sxy(np), sp(np);
+
+  // x.M.x with the 2x2 block mass per node and direction, free dofs only.
+  auto mass_product = [&](const std::array<Array, 4>& x) {
+    return ordered_sum(nn, [&](std::size_t a) {
+      double sum = 0.0;
+      for (int dir = 0; dir < 2; ++dir) {
+        const double u = is_free(n, dir, a) ? x[dir][a] : 0.0;
+        const double w = is_free(n, dir + 2, a) ? x[dir + 2][a] : 0.0;
+        sum += n.mass_mixture[a] * u * u + 2.0 * n.mass_water[a] * u * w +
+               n.mass_water_over_n[a] * w * w;
+      }
+      return sum;
+    });
+  };
+
+  double omega2 = 0.0;
+  for (int it = 0; it < iterations; ++it) {
+    for (int d = 0; d < 4; ++d) {
+      for (std::size_t a = 0; a < nn; ++a) {
+        if (!is_free(n, d, a)) vector_[d][a] = 0.0;
+      }
+    }
+    const double norm = std::sqrt(mass_product(vector_));
+    if (!(norm > 0.0)) break;
+    for (auto& v : vector_) {
+      for (double& value : v) value /= norm;
+    }
+    apply_stiffness(m, vector_, y, sxx, syy, sxy, sp);
+    // Rayleigh quotient x.K.x / x.M.x (x is M-normalised).
+    omega2 = ordered_sum(nn, [&](std::size_t a) {
+      double sum = 0.0;
+      for (int d = 0; d < 4; ++d) {
+        if (is_free(n, d, a)) sum += vector_[d][a] * y[d][a];
+      }
+      return sum;
+    });
+    // x <- M^-1 K x, per node and direction.
+    for (std::size_t a = 0; a < nn; ++a) {
+      for (int dir = 0; dir < 2; ++dir) {
+        const bool fu = is_free(n, dir, a), fw = is_free(n, dir + 2, a);
+        const double mass = n.mass_mixture[a], mw = n.mass_water[a], mn = n.mass_water_over_n[a];
+        const double yu = y[dir][a], yw = y[dir + 2][a];
+        double zu = 0.0, zw = 0.0;
+        if (fu && fw) {
+          const double det = mass * mn - mw * mw;
+          zu = (mn * yu - mw * yw) / det;
+          zw = (mass * yw - mw * yu) / det;
+        } else if (fu) {
+          zu = yu / mass;
+        } else if (fw) {
+          zw = yw / mn;
+        }
+        vector_[dir][a] = zu;
+        vector_[dir + 2][a] = zw;
+      }
+    }
+  }
+  dt_critical_ = omega2 > 0.0 ? 2.0 / std::sqrt(omega2) : 0.0;
+  return dt_critical_;
+}
+
+}  // namespace otm

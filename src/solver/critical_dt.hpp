@@ -1,0 +1,24 @@
+// Critical time step of central differences, dt_crit = 2 / omega_max, with omega_max^2 the
+// largest eigenvalue of M^-1 K (2x2 block lumped mass of u and w, drag-free; reference §6.3),
+// found by power iteration on the current configuration with a matrix-free K.
+#pragma once
+
+#include <array>
+
+#include "solver/model.hpp"
+
+namespace otm {
+
+class CriticalTimeStep {
+ public:
+  // Runs `iterations` power iterations, warm-started from the previous eigenvector.
+  // Returns dt_crit [s] and remembers it.
+  double estimate(const Model& m, int iterations);
+  double last() const { return dt_critical_; }
+
+ private:
+  std::array<Array, 4> vector_;  // current eigenvector guess (u_x, u_y, w_x, w_y)
+  double dt_critical_ = 0.0;
+};
+
+}  // namespace otm

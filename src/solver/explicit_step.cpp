@@ -1,0 +1,334 @@
+#include "solver/explicit_step.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+#include "physics/mixture.hpp"
+
+namespace otm {
+
+namespace {
+
+struct DofArrays {
+  std::array<Array*, 4> disp, inc, vel, acc;
+};
+
+DofArrays dof_arrays(Nodes& n) {
+  return {{&n.ux, &n.uy, &n.wx, &n.wy},
+          {&n.dux, &n.duy, &n.dwx, &n.dwy},
+          {&n.vx, &n.vy, &n.wvx, &n.wvy},
+          {&n.ax, &n.ay, &n.wax, &n.way}};
+}
+
+}  // namespace
+
+void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, double t,
+             double dt) {
+  const DofArrays a = dof_arrays(nodes);
+  const long nn = static_cast<long>(nodes.count);
+  for (int d = 0; d < 4; ++d) {
+    Array &disp = *a.disp[d], &inc = *a.inc[d], &vel = *a.vel[d], &acc = *a.acc[d];
+    const auto& constraint = nodes.constraint[d];
+    const auto& index = nodes.prescribed_index[d];
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nn; ++i) {
+      if (constraint[i] == Constraint::prescribed) {
+        const int k = index[i];
+        const double v0 = k < 0 ? 0.0 : prescribed[k].at(t);
+        const double v1 = k < 0 ? 0.0 : prescribed[k].at(t + dt);
+        inc[i] = 0.5 * dt * (v0 + v1);
+        acc[i] = (v1 - v0) / dt;
+        vel[i] = v1;
+      } else {
+        inc[i] = dt * vel[i] + 0.5 * dt * dt * acc[i];
+        vel[i] += 0.5 * dt * acc[i];
+      }
+      disp[i] += inc[i];
+    }
+  }
+}
+
+void move(Nodes& nodes, Points& points, const ShapeTable& shape) {
+  const long np = static_cast<long>(points.count), nn = static_cast<long>(nodes.count);
+  const Array &dux = nodes.dux, &duy = nodes.duy;
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p) {
+    double dx = 0.0, dy = 0.0;
+    for (int e = shape.offset[p]; e < shape.offset[p + 1]; ++e) {
+      const int a = shape.node[e];
+      dx += shape.N[e] * dux[a];
+      dy += shape.N[e] * duy[a];
+    }
+    points.x[p] += dx;
+    points.y[p] += dy;
+  }
+#pragma omp parallel for schedule(static)
+  for (long a = 0; a < nn; ++a) {
+    nodes.x[a] += dux[a];
+    nodes.y[a] += duy[a];
+  }
+}
+
+void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& delta_ln_J,
+            Array& delta_div_w) {
+  const long np = static_cast<long>(points.count);
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p) {
+    double gxx = 0.0, gxy = 0.0, gyx = 0.0, gyy = 0.0, div_w = 0.0;
+    for (int e = shape.offset[p]; e < shape.offset[p + 1]; ++e) {
+      const int a = shape.node[e];
+      const double nx = shape.dNdx[e], ny = shape.dNdy[e];
+      gxx += nodes.dux[a] * nx;
+      gxy += nodes.dux[a] * ny;
+      gyx += nodes.duy[a] * nx;
+      gyy += nodes.duy[a] * ny;
+      div_w += nodes.dwx[a] * nx + nodes.dwy[a] * ny;
+    }
+    // Delta F = I + grad(du) (seed step 3; reference §6.2), F <- Delta F F.
+    const double fxx = 1.0 + gxx, fxy = gxy, fyx = gyx, fyy = 1.0 + gyy;
+    const double Fxx = fxx * points.Fxx[p] + fxy * points.Fyx[p];
+    const double Fxy = fxx * points.Fxy[p] + fxy * points.Fyy[p];
+    const double Fyx = fyx * points.Fxx[p] + fyy * points.Fyx[p];
+    const double Fyy = fyx * points.Fxy[p] + fyy * points.Fyy[p];
+    points.Fxx[p] = Fxx;
+    points.Fxy[p] = Fxy;
+    points.Fyx[p] = Fyx;
+    points.Fyy[p] = Fyy;
+    const double J = Fxx * Fyy - Fxy * Fyx;
+    delta_ln_J[p] = std::log(J / points.J[p]);
+    delta_div_w[p] = div_w;
+    points.J[p] = J;
+    points.volume[p] = J * points.volume0[p];
+  }
+}
+
+void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& delta_div_w,
+                          double water_bulk, double grain_bulk) {
+  const long np = static_cast<long>(points.count);
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p) {
+    const double n = porosity_from_J(points.porosity0[p], points.J[p]);
+    points.porosity[p] = n;
+    // Incremental form with the current Q (reference §6.4): the seed's
+    // p = -Q (div u + div w) + p0 when Q is constant.
+    const double Q = storage_modulus(n, water_bulk, grain_bulk);
+    points.pore_pressure[p] -= Q * (delta_ln_J[p] + delta_div_w[p]);
+    points.div_w[p] += delta_div_w[p];
+  }
+}
+
+void reconnect(Model& m) { compute_shape_table(m.points, m.nodes, m.search, m.lme, m.shape); }
+
+void lump_masses(Model& m) {
+  Points& p = m.points;
+  const long np = static_cast<long>(p.count), nn = static_cast<long>(m.nodes.count);
+  const double rho_w = m.water_density, rho_s = m.solid_density;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < np; ++i) {
+    const double n = p.porosity[i], V = p.volume[i];
+    p.density[i] = mixture_density(n, rho_w, rho_s);
+    m.point_mass[i] = p.density[i] * V;
+    m.point_water_mass[i] = rho_w * V;
+    m.point_water_mass_over_n[i] = rho_w / n * V;
+    m.point_drag[i] = drag_coefficient(rho_w, p.permeability[i]) * V;
+  }
+  const ShapeTable& s = m.shape;
+  Nodes& nodes = m.nodes;
+#pragma omp parallel for schedule(static)
+  for (long a = 0; a < nn; ++a) {
+    double mass = 0.0, water = 0.0, water_over_n = 0.0, drag = 0.0;
+    for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
+      const int e = s.node_entry[k], i = s.node_entry_point[k];
+      const double N = s.N[e];
+      mass += N * m.point_mass[i];
+      water += N * m.point_water_mass[i];
+      water_over_n += N * m.point_water_mass_over_n[i];
+      drag += N * m.point_drag[i];
+    }
+    nodes.mass_mixture[a] = mass;
+    nodes.mass_water[a] = water;
+    nodes.mass_water_over_n[a] = water_over_n;
+    nodes.drag[a] = drag;
+  }
+}
+
+void effective_stress(Model& m) {
+  Points& p = m.points;
+  const long np = static_cast<long>(p.count);
+  const Material& material = m.material;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < np; ++i) {
+    const Tensor2 F{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]};
+    const SymTensor tau = kirchhoff_stress(material, F);
+    const double inv_J = 1.0 / p.J[i];
+    p.sxx[i] = tau.xx * inv_J;
+    p.syy[i] = tau.yy * inv_J;
+    p.szz[i] = tau.zz * inv_J;
+    p.sxy[i] = tau.xy * inv_J;
+    const double V = p.volume[i], pw = p.pore_pressure[i];
+    m.total_stress_xx_V[i] = V * (p.sxx[i] - pw);
+    m.total_stress_yy_V[i] = V * (p.syy[i] - pw);
+    m.total_stress_xy_V[i] = V * p.sxy[i];
+    m.pore_pressure_V[i] = V * pw;
+  }
+}
+
+namespace {
+
+// Adds the total traction of every load and the prescribed boundary pore pressures to the
+// nodal forces (serial: boundary only, fixed order). Segment (a, b) has the body on its left.
+void boundary_forces(Model& m, double t) {
+  Nodes& n = m.nodes;
+  for (const TractionLoad& load : m.loads) {
+    const double scale = load.time_function(t);
+    const double tx = load.traction[0] * scale, ty = load.traction[1] * scale;
+    for (const auto& [a, b] : load.segments) {
+      const double length = std::hypot(n.x[b] - n.x[a], n.y[b] - n.y[a]);
+      for (int node : {a, b}) {
+        n.force[kUx][node] += 0.5 * length * tx;
+        n.force[kUy][node] += 0.5 * length * ty;
+        n.external_force[kUx][node] += 0.5 * length * tx;
+        n.external_force[kUy][node] += 0.5 * length * ty;
+      }
+    }
+  }
+  // -integral of p N n ds on a drained boundary (reference §6.4), fluid equation only.
+  for (const PorePressureBoundary& bc : m.pore_pressure_boundaries) {
+    for (const auto& [a, b] : bc.segments) {
+      const double dx = n.x[b] - n.x[a], dy = n.y[b] - n.y[a];  // outward normal x length: (dy, -dx)
+      for (int node : {a, b}) {
+        n.force[kWx][node] -= 0.5 * bc.pore_pressure * dy;
+        n.force[kWy][node] += 0.5 * bc.pore_pressure * dx;
+        n.external_force[kWx][node] -= 0.5 * bc.pore_pressure * dy;
+        n.external_force[kWy][node] += 0.5 * bc.pore_pressure * dx;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+bool accelerations(Model& m, double t, double dt) {
+  Nodes& n = m.nodes;
+  const ShapeTable& s = m.shape;
+  const long nn = static_cast<long>(n.count);
+  const double base = base_acceleration_at(m, t);
+  const double gx = m.gravity[0] - base, gy = m.gravity[1];
+
+#pragma omp parallel for schedule(static)
+  for (long a = 0; a < nn; ++a) {
+    double fux = 0.0, fuy = 0.0, fwx = 0.0, fwy = 0.0;
+    for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
+      const int e = s.node_entry[k], i = s.node_entry_point[k];
+      const double nx = s.dNdx[e], ny = s.dNdy[e];
+      fux -= m.total_stress_xx_V[i] * nx + m.total_stress_xy_V[i] * ny;
+      fuy -= m.total_stress_xy_V[i] * nx + m.total_stress_yy_V[i] * ny;
+      fwx += m.pore_pressure_V[i] * nx;
+      fwy += m.pore_pressure_V[i] * ny;
+    }
+    const double body_u = n.mass_mixture[a], body_w = n.mass_water[a];
+    n.external_force[kUx][a] = body_u * gx;
+    n.external_force[kUy][a] = body_u * gy;
+    n.external_force[kWx][a] = body_w * gx;
+    n.external_force[kWy][a] = body_w * gy;
+    n.force[kUx][a] = fux + body_u * gx;
+    n.force[kUy][a] = fuy + body_u * gy;
+    n.force[kWx][a] = fwx + body_w * gx;
+    n.force[kWy][a] = fwy + body_w * gy;
+  }
+  boundary_forces(m, t);
+
+  // Per node and direction: [m, m_w; m_w, m_n + g dt c] [a_u; a_w] = [f_u; f_w - c wdot_pred].
+  const double gamma_drag = m.drag_gamma;
+  int non_finite = 0;
+#pragma omp parallel for schedule(static) reduction(| : non_finite)
+  for (long a = 0; a < nn; ++a) {
+    const double mass = n.mass_mixture[a], mw = n.mass_water[a], mn = n.mass_water_over_n[a];
+    const double c = n.drag[a];
+    for (int dir = 0; dir < 2; ++dir) {
+      const int du = dir, dw = dir + 2;
+      Array& acc_u = dir == 0 ? n.ax : n.ay;
+      Array& acc_w = dir == 0 ? n.wax : n.way;
+      const double wdot_pred = dir == 0 ? n.wvx[a] : n.wvy[a];
+      const double fu = n.force[du][a], fw = n.force[dw][a] - c * wdot_pred;
+      const bool u_fixed = n.constraint[du][a] == Constraint::prescribed;
+      const bool w_fixed = n.constraint[dw][a] == Constraint::prescribed;
+      const double mww = mn + gamma_drag * dt * c;
+      double au = acc_u[a], aw = acc_w[a];  // prescribed values where fixed
+      if (mass <= 0.0) {
+        au = u_fixed ? au : 0.0;
+        aw = w_fixed ? aw : 0.0;
+      } else if (!u_fixed && !w_fixed) {
+        const double det = mass * mww - mw * mw;
+        au = (mww * fu - mw * fw) / det;
+        aw = (mass * fw - mw * fu) / det;
+      } else if (!u_fixed) {
+        au = (fu - mw * aw) / mass;
+      } else if (!w_fixed) {
+        aw = (fw - mw * au) / mww;
+      }
+      acc_u[a] = au;
+      acc_w[a] = aw;
+      const double drag_velocity = w_fixed ? wdot_pred : wdot_pred + gamma_drag * dt * aw;
+      m.drag_force[dir][a] = c * drag_velocity;
+      n.reaction[du][a] = u_fixed ? mass * au + mw * aw - fu : 0.0;
+      n.reaction[dw][a] = w_fixed ? mw * au + mn * aw + c * wdot_pred - n.force[dw][a] : 0.0;
+      if (!std::isfinite(au) || !std::isfinite(aw)) non_finite |= 1;
+    }
+  }
+  return non_finite == 0;
+}
+
+void correct(Nodes& nodes, double dt) {
+  const DofArrays a = dof_arrays(nodes);
+  const long nn = static_cast<long>(nodes.count);
+  for (int d = 0; d < 4; ++d) {
+    Array &vel = *a.vel[d], &acc = *a.acc[d];
+    const auto& constraint = nodes.constraint[d];
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nn; ++i) {
+      if (constraint[i] != Constraint::prescribed) vel[i] += 0.5 * dt * acc[i];
+    }
+  }
+}
+
+namespace {
+class PhaseTimer {
+ public:
+  PhaseTimer(PhaseSeconds& seconds, Phase phase)
+      : seconds_(seconds), phase_(phase), start_(omp_get_wtime()) {}
+  ~PhaseTimer() { seconds_[phase_] += omp_get_wtime() - start_; }
+
+ private:
+  PhaseSeconds& seconds_;
+  Phase phase_;
+  double start_;
+};
+}  // namespace
+
+bool explicit_step(Model& m, double dt, PhaseSeconds& sec) {
+  const double t = m.time;
+  bool finite = true;
+  { PhaseTimer _(sec, kPredict);       predict(m.nodes, m.prescribed_velocities, t, dt); }
+  { PhaseTimer _(sec, kMove);          move(m.nodes, m.points, m.shape); }
+  { PhaseTimer _(sec, kDeform);        deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w); }
+  { PhaseTimer _(sec, kPorePressure);  update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w,
+                                                            m.water_bulk_modulus, m.grain_bulk_modulus); }
+  { PhaseTimer _(sec, kReconnect);     reconnect(m); }
+  { PhaseTimer _(sec, kLumpMasses);    lump_masses(m); }
+  { PhaseTimer _(sec, kEffectiveStress); effective_stress(m); }
+  { PhaseTimer _(sec, kAccelerations); finite = accelerations(m, t + dt, dt); }
+  { PhaseTimer _(sec, kCorrect);       correct(m.nodes, dt); }
+  m.time = t + dt;
+  ++m.step;
+  return finite;
+}
+
+void initialise(Model& m) {
+  reconnect(m);
+  lump_masses(m);
+  effective_stress(m);
+}
+
+}  // namespace otm

@@ -1,0 +1,71 @@
+// Everything the explicit loop works on: node and point arrays, the shape table, the
+// neighbour search, the material and the boundary data, built from a validated scene.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "core/lme.hpp"
+#include "core/neighbours.hpp"
+#include "core/shape_table.hpp"
+#include "core/state.hpp"
+#include "physics/materials/material.hpp"
+#include "scene/geometry.hpp"
+#include "scene/scene.hpp"
+
+namespace otm {
+
+struct PrescribedVelocity {
+  double velocity = 0.0;  // [m/s]
+  TimeFunction time_function;
+  double at(double t) const { return velocity * time_function(t); }
+};
+
+struct TractionLoad {
+  std::vector<std::array<int, 2>> segments;
+  std::array<double, 2> traction{0.0, 0.0};  // [Pa]
+  TimeFunction time_function;
+};
+
+struct PorePressureBoundary {
+  std::vector<std::array<int, 2>> segments;
+  double pore_pressure = 0.0;  // [Pa]
+};
+
+struct Model {
+  Nodes nodes;
+  Points points;
+  ShapeTable shape;
+  LmeSettings lme;
+  NeighbourSearch search{NeighbourSearch::Method::cell_list, 1.0, 0.1};
+
+  Material material;
+  double water_density = 1000.0, solid_density = 0.0;
+  double water_bulk_modulus = 0.0, grain_bulk_modulus = 1e34;
+  std::array<double, 2> gravity{0.0, 0.0};
+  std::optional<BaseAccelerationSpec> base_acceleration;
+  double drag_gamma = 0.5;  // drag at wdot_pred + drag_gamma dt wddot (reference §6.3)
+
+  std::vector<PrescribedVelocity> prescribed_velocities;
+  std::vector<TractionLoad> loads;
+  std::vector<PorePressureBoundary> pore_pressure_boundaries;
+
+  // Per-point quantities handed from one phase to the next.
+  Array delta_ln_J, delta_div_w;                  // phase 3 -> 4
+  Array point_mass, point_water_mass, point_water_mass_over_n, point_drag;  // phase 6
+  Array total_stress_xx_V, total_stress_yy_V, total_stress_xy_V, pore_pressure_V;  // phase 7
+
+  // Drag force on the relative flow (x, y) of the current step, for the energy balance.
+  std::array<Array, 2> drag_force;
+
+  double time = 0.0;
+  long step = 0;
+};
+
+Model build_model(const Scene& scene, const Discretisation& mesh);
+
+// Horizontal base acceleration at time t [m/s^2].
+double base_acceleration_at(const Model& m, double t);
+
+}  // namespace otm

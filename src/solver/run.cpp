@@ -1,0 +1,442 @@
+#include "solver/run.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/vtu_writer.hpp"
+#include "physics/mixture.hpp"
+#include "solver/critical_dt.hpp"
+#include "solver/energy.hpp"
+#include "solver/explicit_step.hpp"
+
+namespace otm {
+
+namespace {
+
+constexpr int kFirstPowerIterations = 60;
+constexpr int kUpdatePowerIterations = 10;
+constexpr int kEnergyCheckEvery = 10;
+
+class Unstable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// ---- probes ------------------------------------------------------------------------------
+
+struct Probe {
+  std::string name, field;
+  enum class Where { point, node, boundary } where = Where::point;
+  std::size_t index = 0;         // point or node
+  std::vector<int> nodes;        // boundary nodes for reactions
+};
+
+std::size_t nearest(const Array& x, const Array& y, double px, double py) {
+  std::size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double d = (x[i] - px) * (x[i] - px) + (y[i] - py) * (y[i] - py);
+    if (d < best_d) best_d = d, best = i;
+  }
+  return best;
+}
+
+bool is_vector(const std::string& field) {
+  return field == "displacement" || field == "velocity" || field == "u" || field == "w" ||
+         field == "reaction";
+}
+
+std::vector<Probe> resolve_probes(const Scene& scene, const Model& m, const Discretisation& mesh) {
+  std::vector<Probe> probes;
+  for (const ProbeSpec& spec : scene.output.probes) {
+    Probe p;
+    p.name = spec.name;
+    p.field = spec.field;
+    if (spec.field == "reaction") {
+      p.where = Probe::Where::boundary;
+      p.nodes = mesh.boundaries.at(spec.boundary).nodes;
+    } else if (spec.field == "u" || spec.field == "w") {
+      p.where = Probe::Where::node;
+      p.index = nearest(m.nodes.x0, m.nodes.y0, spec.point[0], spec.point[1]);
+    } else {
+      p.index = nearest(m.points.x0, m.points.y0, spec.point[0], spec.point[1]);
+    }
+    probes.push_back(std::move(p));
+  }
+  return probes;
+}
+
+std::vector<std::string> probe_columns(const std::vector<Probe>& probes) {
+  std::vector<std::string> columns;
+  for (const Probe& p : probes) {
+    if (p.field == "effective_stress") {
+      for (const char* c : {"_xx", "_yy", "_zz", "_xy"}) columns.push_back(p.name + c);
+    } else if (is_vector(p.field)) {
+      columns.push_back(p.name + "_x");
+      columns.push_back(p.name + "_y");
+    } else {
+      columns.push_back(p.name);
+    }
+  }
+  return columns;
+}
+
+std::array<double, 2> point_velocity(const Model& m, std::size_t p) {
+  const ShapeTable& s = m.shape;
+  std::array<double, 2> v{0.0, 0.0};
+  for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
+    v[0] += s.N[e] * m.nodes.vx[s.node[e]];
+    v[1] += s.N[e] * m.nodes.vy[s.node[e]];
+  }
+  return v;
+}
+
+void probe_values(const std::vector<Probe>& probes, const Model& m, std::vector<double>& out) {
+  out.clear();
+  const Points& pt = m.points;
+  const Nodes& n = m.nodes;
+  for (const Probe& p : probes) {
+    const std::size_t i = p.index;
+    if (p.field == "pore_pressure") {
+      out.push_back(pt.pore_pressure[i]);
+    } else if (p.field == "excess_pore_pressure") {
+      out.push_back(pt.pore_pressure[i] - pt.pore_pressure0[i]);
+    } else if (p.field == "displacement") {
+      out.push_back(pt.x[i] - pt.x0[i]);
+      out.push_back(pt.y[i] - pt.y0[i]);
+    } else if (p.field == "velocity") {
+      const auto v = point_velocity(m, i);
+      out.push_back(v[0]);
+      out.push_back(v[1]);
+    } else if (p.field == "effective_stress") {
+      for (double s : {pt.sxx[i], pt.syy[i], pt.szz[i], pt.sxy[i]}) out.push_back(s);
+    } else if (p.field == "J") {
+      out.push_back(pt.J[i]);
+    } else if (p.field == "porosity") {
+      out.push_back(pt.porosity[i]);
+    } else if (p.field == "u") {
+      out.push_back(n.ux[i]);
+      out.push_back(n.uy[i]);
+    } else if (p.field == "w") {
+      out.push_back(n.wx[i]);
+      out.push_back(n.wy[i]);
+    } else if (p.field == "reaction") {
+      double rx = 0.0, ry = 0.0;
+      for (int a : p.nodes) {
+        rx += n.reaction[kUx][a];
+        ry += n.reaction[kUy][a];
+      }
+      out.push_back(rx);
+      out.push_back(ry);
+    }
+  }
+}
+
+// ---- VTU frames --------------------------------------------------------------------------
+
+class Frames {
+ public:
+  Frames(const std::string& dir, const Discretisation& mesh, std::size_t np, std::size_t nn)
+      : points_(dir, "points"), nodes_(dir, "nodes"), triangles_(mesh.triangles) {
+    for (Array* a : {&dx_, &dy_, &vx_, &vy_}) a->assign(np, 0.0);
+    for (Array* a : {&excess_, &zero_}) a->assign(std::max(np, nn), 0.0);
+  }
+
+  void write(const Model& m) {
+    const Points& p = m.points;
+    const Nodes& n = m.nodes;
+    const std::size_t np = p.count;
+    for (std::size_t i = 0; i < np; ++i) {
+      dx_[i] = p.x[i] - p.x0[i];
+      dy_[i] = p.y[i] - p.y0[i];
+      const auto v = point_velocity(m, i);
+      vx_[i] = v[0];
+      vy_[i] = v[1];
+      excess_[i] = p.pore_pressure[i] - p.pore_pressure0[i];
+    }
+    const double* z = zero_.data();
+    points_.write(m.time, np, p.x.data(), p.y.data(),
+                  {{"displacement", {dx_.data(), dy_.data(), z}},
+                   {"velocity", {vx_.data(), vy_.data(), z}},
+                   {"effective_stress",
+                    {p.sxx.data(), p.sxy.data(), z, p.sxy.data(), p.syy.data(), z, z, z,
+                     p.szz.data()}},
+                   {"pore_pressure", {p.pore_pressure.data()}},
+                   {"excess_pore_pressure", {excess_.data()}},
+                   {"J", {p.J.data()}},
+                   {"porosity", {p.porosity.data()}},
+                   {"volume", {p.volume.data()}}});
+    nodes_.write(m.time, n.count, n.x.data(), n.y.data(),
+                 {{"u", {n.ux.data(), n.uy.data(), z}},
+                  {"w", {n.wx.data(), n.wy.data(), z}},
+                  {"velocity_u", {n.vx.data(), n.vy.data(), z}},
+                  {"velocity_w", {n.wvx.data(), n.wvy.data(), z}},
+                  {"reaction_u", {n.reaction[kUx].data(), n.reaction[kUy].data(), z}},
+                  {"reaction_w", {n.reaction[kWx].data(), n.reaction[kWy].data(), z}}},
+                 &triangles_);
+  }
+
+ private:
+  VtuSeries points_, nodes_;
+  std::vector<std::array<int, 3>> triangles_;
+  Array dx_, dy_, vx_, vy_, excess_, zero_;
+};
+
+// ---- progress ----------------------------------------------------------------------------
+
+class Progress {
+ public:
+  Progress(bool enabled, double end) : enabled_(enabled), end_(end), tty_(isatty(2) != 0) {
+    start_ = last_ = omp_get_wtime();
+  }
+  void update(long step, double t, double dt, bool force = false) {
+    if (!enabled_) return;
+    const double now = omp_get_wtime();
+    const double every = tty_ ? 0.25 : 10.0;
+    if (!force && now - last_ < every) return;
+    last_ = now;
+    const double elapsed = now - start_;
+    const double eta = t > 0.0 ? elapsed * (end_ - t) / t : 0.0;
+    std::fprintf(stderr, "%sstep %ld  t = %.6g s (%.1f%%)  dt = %.3e s  elapsed %.1f s  ETA %.1f s%s",
+                 tty_ ? "\r" : "otmsoil: ", step, t, 100.0 * t / end_, dt, elapsed,
+                 std::max(0.0, eta), tty_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_ && tty_) std::fputc('\n', stderr);
+  }
+
+ private:
+  bool enabled_;
+  double end_;
+  bool tty_;
+  double start_, last_;
+};
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, fmt, a, b, c, d);
+  return buffer;
+}
+
+}  // namespace
+
+Model prepare_model(const Scene& scene, Discretisation* mesh_out) {
+  Discretisation mesh = discretise(scene.geometry, scene.file);
+  for (std::size_t i = 0; i < scene.output.probes.size(); ++i) {
+    const ProbeSpec& probe = scene.output.probes[i];
+    if (probe.field == "reaction") {
+      if (!mesh.boundaries.count(probe.boundary)) {
+        throw SceneError(scene.file + ": output.probes." + std::to_string(i) + ".boundary: \"" +
+                         probe.boundary + "\" is not a boundary of the mesh");
+      }
+    } else if (!contains(mesh, probe.point[0], probe.point[1])) {
+      throw SceneError(scene.file + ": output.probes." + std::to_string(i) + ".point: [" +
+                       format("%g, %g", probe.point[0], probe.point[1]) +
+                       "] lies outside the body; allowed: a point inside the geometry");
+    }
+  }
+  for (const auto& [name, bc] : scene.boundaries) {
+    if (!mesh.boundaries.count(name)) {
+      throw SceneError(scene.file + ": boundaries." + name + ": not a boundary of the mesh");
+    }
+  }
+  Model m = build_model(scene, mesh);
+  if (mesh_out) *mesh_out = std::move(mesh);
+  return m;
+}
+
+RunResult run_scene(const Scene& scene, const RunOptions& options) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const double wall_start = omp_get_wtime();
+  Discretisation mesh;
+  Model m = prepare_model(scene, &mesh);  // may throw SceneError: nothing written yet
+
+  RunResult result;
+  result.output_dir = options.output_dir.empty() ? "output/" + scene.name : options.output_dir;
+  std::filesystem::create_directories(result.output_dir);
+  const std::string dir = result.output_dir;
+
+  const std::vector<Probe> probes = resolve_probes(scene, m, mesh);
+  CsvTable probe_table(dir + "/probes.csv", probe_columns(probes));
+  std::unique_ptr<Frames> frames;
+  if (scene.output.vtu) frames = std::make_unique<Frames>(dir, mesh, m.points.count, m.nodes.count);
+
+  CriticalTimeStep critical;
+  EnergyMonitor energy;
+  PhaseSeconds seconds{};
+  Progress progress(options.progress, scene.time.end);
+  std::vector<double> values;
+  double dt = 0.0;
+  double loop_seconds = 0.0;
+  long point_steps = 0;
+
+  auto choose_dt = [&]() {
+    return scene.time.dt ? *scene.time.dt : scene.time.cfl * critical.last();
+  };
+  auto write_probes = [&]() {
+    probe_values(probes, m, values);
+    probe_table.row(m.time, values);
+  };
+
+  const double tiny_energy = 1e-30;
+  try {
+    initialise(m);
+    critical.estimate(m, kFirstPowerIterations);
+    dt = choose_dt();
+    if (!accelerations(m, m.time, dt)) throw Unstable("non-finite initial accelerations");
+    energy.start(m);
+    if (options.observer) options.observer(m);
+    write_probes();
+    if (frames) frames->write(m);
+
+    double next_frame_time = scene.output.interval;
+    const long max_steps = scene.time.max_steps ? *scene.time.max_steps : -1;
+    const double loop_start = omp_get_wtime();
+    while (m.time < scene.time.end * (1.0 - 1e-12) && (max_steps < 0 || m.step < max_steps)) {
+      if (m.step > 0 && m.step % scene.time.critical_dt_every == 0) {
+        critical.estimate(m, kUpdatePowerIterations);
+        dt = choose_dt();
+      }
+      const double step_dt = std::min(dt, scene.time.end - m.time);
+      const bool finite = explicit_step(m, step_dt, seconds);
+      point_steps += static_cast<long>(m.points.count);
+      energy.accumulate_work(m);
+      auto unstable = [&](const std::string& why) {
+        throw Unstable("run unstable at step " + std::to_string(m.step) + ", " +
+                       format("t = %.6g s, dt = %.6g s, critical dt = %.6g s: ", m.time, step_dt,
+                              critical.last()) +
+                       why);
+      };
+      if (!finite) unstable("non-finite accelerations");
+      if (m.step % kEnergyCheckEvery == 0) {
+        energy.update_levels(m);
+        const EnergyBalance& e = energy.balance();
+        if (!std::isfinite(e.kinetic) || !std::isfinite(e.stored)) unstable("non-finite energy");
+        if (e.kinetic > scene.solver.energy_growth_limit * e.input + tiny_energy) {
+          unstable(format("kinetic energy %.6g J/m exceeds %g times the energy put in "
+                          "(%.6g J/m)",
+                          e.kinetic, scene.solver.energy_growth_limit, e.input));
+        }
+      }
+      if (options.observer) options.observer(m);
+      if (m.step % scene.output.probe_every == 0) write_probes();
+      const bool last = m.time >= scene.time.end * (1.0 - 1e-12) ||
+                        (max_steps >= 0 && m.step >= max_steps);
+      bool frame_due = false;
+      if (scene.output.every > 0) {
+        frame_due = m.step % scene.output.every == 0;
+      } else if (m.time >= next_frame_time * (1.0 - 1e-12)) {
+        frame_due = true;
+        while (next_frame_time <= m.time * (1.0 + 1e-12)) next_frame_time += scene.output.interval;
+      }
+      if (frames && (frame_due || last)) frames->write(m);
+      progress.update(m.step, m.time, step_dt, last);
+    }
+    loop_seconds = omp_get_wtime() - loop_start;
+    energy.update_levels(m);
+    result.status = "completed";
+    result.exit_code = kExitOk;
+  } catch (const Unstable& e) {
+    result.status = "unstable";
+    result.message = e.what();
+    result.exit_code = kExitUnstable;
+  } catch (const LmeFailure& e) {
+    result.status = "lme_failure";
+    result.message = std::string("run stopped at step ") + std::to_string(m.step) + ": " + e.what();
+    result.exit_code = kExitUnstable;
+  }
+  progress.finish();
+  probe_table.flush();
+  result.steps = m.step;
+  result.time = m.time;
+
+  const EnergyBalance& e = energy.balance();
+  nlohmann::ordered_json summary;
+  summary["status"] = result.status;
+  summary["message"] = result.message;
+  summary["scene"] = scene.file;
+  summary["steps"] = m.step;
+  summary["time"] = m.time;
+  summary["dt"] = dt;
+  summary["dt_critical"] = critical.last();
+  summary["points"] = m.points.count;
+  summary["nodes"] = m.nodes.count;
+  summary["threads"] = omp_get_max_threads();
+  summary["wall_seconds"] = omp_get_wtime() - wall_start;
+  summary["loop_seconds"] = loop_seconds;
+  const double point_steps_done = static_cast<double>(point_steps);
+  summary["point_steps_per_second"] = loop_seconds > 0 ? point_steps_done / loop_seconds : 0.0;
+  summary["ns_per_point_step"] = point_steps > 0 ? 1e9 * loop_seconds / point_steps_done : 0.0;
+  nlohmann::ordered_json phases;
+  for (int k = 0; k < kPhaseCount; ++k) phases[kPhaseNames[k]] = seconds[k];
+  summary["phase_seconds"] = phases;
+  summary["neighbour_rebuilds"] = m.search.rebuilds();
+  summary["energy"] = {{"kinetic", e.kinetic},
+                       {"stored", e.stored},
+                       {"drag_dissipation", e.drag_dissipation},
+                       {"external_work", e.external_work},
+                       {"initial", e.initial},
+                       {"balance_error", e.relative_error()}};
+  std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
+  return result;
+}
+
+std::string check_report(const Scene& scene) {
+  const Derived d = derive(scene);
+  Model m = prepare_model(scene);
+  initialise(m);
+  CriticalTimeStep critical;
+  const double dt_crit = critical.estimate(m, kFirstPowerIterations);
+  const double dt = scene.time.dt ? *scene.time.dt : scene.time.cfl * dt_crit;
+  std::ostringstream out;
+  auto line = [&](const char* label, double value, const char* unit) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer, "  %-44s %14.6g %s\n", label, value, unit);
+    out << buffer;
+  };
+  out << scene.file << ": scene is valid\n";
+  out << "Skeleton\n";
+  line("Lame lambda", d.lame_lambda, "Pa");
+  line("shear modulus G", d.shear_modulus, "Pa");
+  line("bulk modulus K", d.bulk_modulus, "Pa");
+  line("Poisson ratio", d.poisson_ratio, "");
+  line("drained constrained modulus D = lambda + 2G", d.constrained_modulus, "Pa");
+  out << "Mixture\n";
+  line("storage modulus Q", d.storage_modulus, "Pa");
+  line("undrained constrained modulus D + Q", d.undrained_modulus, "Pa");
+  line("mixture density rho", d.mixture_density, "kg/m^3");
+  line("undrained P-wave speed V_c", d.undrained_wave_speed, "m/s");
+  line("shear wave speed", d.shear_wave_speed, "m/s");
+  line("Biot fast wave speed (drag-free)", d.biot_fast_speed, "m/s");
+  line("Biot slow wave speed (drag-free)", d.biot_slow_speed, "m/s");
+  line("consolidation coefficient c_v", d.consolidation_coefficient, "m^2/s");
+  line("drag coefficient rho_w g / k", d.drag, "Pa s/m^2");
+  line("drag rate alpha", d.drag_rate, "1/s");
+  line("fully explicit drag limit 2/alpha", 2.0 / d.drag_rate, "s");
+  out << "Discretisation\n";
+  line("nodes", static_cast<double>(m.nodes.count), "");
+  line("material points", static_cast<double>(m.points.count), "");
+  line("node spacing h", m.lme.spacing, "m");
+  line("LME support radius", m.lme.support_radius(), "m");
+  line("mean neighbours per point",
+       static_cast<double>(m.shape.entries()) / static_cast<double>(m.points.count), "");
+  out << "Time step\n";
+  line("critical dt (power iteration)", dt_crit, "s");
+  line("h / V_fast", m.lme.spacing / d.biot_fast_speed, "s");
+  line("dt used", dt, "s");
+  line("alpha dt", d.drag_rate * dt, "");
+  line("steps to time.end", std::ceil(scene.time.end / dt), "");
+  return out.str();
+}
+
+}  // namespace otm

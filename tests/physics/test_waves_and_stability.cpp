@@ -1,0 +1,150 @@
+// Wave speed (reference §2.5), time step stability at 0.9 / 1.1 of the power-iteration
+// critical dt and the drag treatments (§6.3), thread-count independence and the energy
+// balance of an elastic run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "physics/mixture.hpp"
+#include "physics_util.hpp"
+
+using namespace otm;
+using nlohmann::json;
+
+TEST(WaveSpeed, UndrainedPWaveFrontTravelsAtVc) {
+  // Low permeability: drag-dominated, the front moves at V_c = sqrt((D + Q) / rho).
+  json j = test::column(0.1, 12.0, 0.05, 1e-6);
+  j["loads"] = {{{"boundary", "top"},
+                 {"traction", {0, -1e4}},
+                 {"time_function", {{"type", "half_cosine"}, {"duration", 2e-3}}}}};
+  j["time"] = {{"end", 0.045}, {"cfl", 0.8}};
+  const Scene scene = test::scene_from(j, "wave");
+  const Derived d = derive(scene);
+  const double H = 12.0, p_half = 0.5 * 1e4 * d.storage_modulus / d.undrained_modulus;
+  const std::vector<double> depths = {3.0, 9.0};
+  std::vector<std::size_t> probe(depths.size());
+  std::vector<double> arrival(depths.size(), -1.0), previous_p(depths.size(), 0.0);
+  double previous_t = 0.0;
+  bool first = true;
+  auto observer = [&](const Model& m) {
+    if (first) {
+      for (std::size_t k = 0; k < depths.size(); ++k) {
+        double best = 1e30;
+        for (std::size_t p = 0; p < m.points.count; ++p) {
+          const double dist = std::abs(m.points.y0[p] - (H - depths[k]));
+          if (dist < best) best = dist, probe[k] = p;
+        }
+      }
+      first = false;
+    }
+    for (std::size_t k = 0; k < depths.size(); ++k) {
+      const double p = m.points.pore_pressure[probe[k]];
+      if (arrival[k] < 0 && p >= p_half) {
+        arrival[k] = previous_t + (p_half - previous_p[k]) / (p - previous_p[k]) * (m.time - previous_t);
+      }
+      previous_p[k] = p;
+    }
+    previous_t = m.time;
+  };
+  const RunResult r = test::run_quiet(scene, test::temp_dir("wave"), observer);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  ASSERT_GT(arrival[0], 0.0);
+  ASSERT_GT(arrival[1], 0.0);
+  const double speed = (depths[1] - depths[0]) / (arrival[1] - arrival[0]);
+  std::printf("front speed %.2f m/s, V_c = %.2f m/s, ratio %.4f\n", speed, d.undrained_wave_speed,
+              speed / d.undrained_wave_speed);
+  EXPECT_NEAR(speed / d.undrained_wave_speed, 1.0, 0.02);
+}
+
+namespace {
+json loaded_column(double permeability, double cfl, long max_steps) {
+  json j = test::column(0.2, 2.0, 0.1, permeability);
+  j["loads"] = {{{"boundary", "top"},
+                 {"traction", {0, -1e4}},
+                 {"time_function", {{"type", "half_cosine"}, {"duration", 0.02}}}}};
+  j["time"] = {{"end", 100.0}, {"cfl", cfl}, {"max_steps", max_steps}};
+  return j;
+}
+}  // namespace
+
+TEST(Stability, StableAtNineTenthsOfCriticalDt) {
+  const Scene scene = test::scene_from(loaded_column(1e-2, 0.9, 5000), "stable");
+  const std::string dir = test::temp_dir("stable");
+  const RunResult r = test::run_quiet(scene, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  EXPECT_EQ(r.steps, 5000);
+  const json summary = test::read_json(dir + "/summary.json");
+  EXPECT_LT(summary["energy"]["balance_error"].get<double>(), 0.05);
+}
+
+TEST(Stability, StoppedWithExitCode3AtElevenTenthsOfCriticalDt) {
+  const Scene scene = test::scene_from(loaded_column(1e-2, 1.1, 5000), "unstable");
+  const std::string dir = test::temp_dir("unstable");
+  const RunResult r = test::run_quiet(scene, dir);
+  EXPECT_EQ(r.exit_code, kExitUnstable);
+  EXPECT_EQ(r.status, "unstable");
+  EXPECT_LT(r.steps, 500);
+  EXPECT_NE(r.message.find("critical dt"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("step"), std::string::npos) << r.message;
+  const json summary = test::read_json(dir + "/summary.json");
+  EXPECT_EQ(summary["status"], "unstable");
+}
+
+TEST(Stability, SemiImplicitDragStableWhereExplicitDragIsNot) {
+  // k = 1e-6 m/s: drag rate alpha ~ 3.8e6 1/s, alpha dt ~ 1e2 >> 2 at the wave time step.
+  json j = loaded_column(1e-6, 0.8, 2000);
+  const Scene trapezoidal = test::scene_from(j, "drag_trapezoidal");
+  const RunResult ok = test::run_quiet(trapezoidal, test::temp_dir("drag_trapezoidal"));
+  EXPECT_EQ(ok.exit_code, 0) << ok.message;
+  EXPECT_EQ(ok.steps, 2000);
+  j["solver"] = {{"drag", "explicit"}};
+  const Scene explicit_drag = test::scene_from(j, "drag_explicit");
+  const RunResult bad = test::run_quiet(explicit_drag, test::temp_dir("drag_explicit"));
+  EXPECT_EQ(bad.exit_code, kExitUnstable);
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveIdenticalProbes) {
+  json j = {
+      {"geometry", {{"type", "rectangle"}, {"width", 2.0}, {"height", 1.0}, {"spacing", 0.1}}},
+      {"soil", {{"model", "neo_hookean_compaction"}, {"lame_lambda", 29e6},
+                {"shear_modulus", 7e6}, {"solid_density", 2700}, {"porosity", 0.42}}},
+      {"water", {{"bulk_modulus", 2.2e9}, {"permeability", 1e-3}}},
+      {"gravity", {0, -9.81}},
+      {"boundaries", {{"bottom", {{"u_x", "fixed"}, {"u_y", "fixed"}, {"w_y", "fixed"}}},
+                      {"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}}}},
+      {"loads", {{{"boundary", "top"}, {"traction", {2e4, -1e5}},
+                  {"time_function", {{"type", "ramp"}, {"duration", 0.01}}}}}},
+      {"time", {{"end", 1.0}, {"cfl", 0.8}, {"max_steps", 300}}},
+      {"output", {{"vtu", false},
+                  {"probes", {{{"name", "p"}, {"field", "pore_pressure"}, {"point", {1.0, 0.5}}},
+                              {{"name", "top"}, {"field", "u"}, {"point", {2.0, 1.0}}},
+                              {{"name", "s"}, {"field", "effective_stress"}, {"point", {0.5, 0.2}}},
+                              {{"name", "base"}, {"field", "reaction"}, {"boundary", "bottom"}}}}}}};
+  const Scene scene = test::scene_from(j, "threads");
+  const std::string one = test::temp_dir("threads1"), two = test::temp_dir("threads2");
+  ASSERT_EQ(test::run_quiet(scene, one, {}, 1).exit_code, 0);
+  ASSERT_EQ(test::run_quiet(scene, two, {}, 2).exit_code, 0);
+  const std::string a = test::read_text(one + "/probes.csv"), b = test::read_text(two + "/probes.csv");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
+}
+
+TEST(Energy, ElasticRunClosesWithinOnePercentOver10000Steps) {
+  // Elastic column, very high permeability (drag rate 0.04 1/s: nearly undamped), smooth load
+  // then free vibration.
+  json j = loaded_column(100.0, 0.8, 10000);
+  const Scene scene = test::scene_from(j, "energy");
+  const std::string dir = test::temp_dir("energy");
+  const RunResult r = test::run_quiet(scene, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  ASSERT_EQ(r.steps, 10000);
+  const json e = test::read_json(dir + "/summary.json")["energy"];
+  std::printf("energy: kinetic %.6g stored %.6g drag %.6g work %.6g error %.3e\n",
+              e["kinetic"].get<double>(), e["stored"].get<double>(),
+              e["drag_dissipation"].get<double>(), e["external_work"].get<double>(),
+              e["balance_error"].get<double>());
+  EXPECT_GT(e["external_work"].get<double>(), 0.0);
+  EXPECT_GT(e["kinetic"].get<double>(), 0.1 * e["external_work"].get<double>());  // still vibrating
+  EXPECT_LT(e["balance_error"].get<double>(), 0.01);
+}

@@ -1,0 +1,161 @@
+// OTM kinematics (reference validation.md §6.2): rigid translation and rotation, affine maps,
+// mass conservation through the lumping, and objectivity of a prestressed body.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/reduce.hpp"
+#include "scene/geometry.hpp"
+#include "solver/explicit_step.hpp"
+
+using namespace otm;
+
+namespace {
+
+Scene block_scene() {
+  Scene s;
+  s.file = "kinematics.json";
+  s.geometry.type = GeometrySpec::Type::rectangle;
+  s.geometry.width = 2.0;
+  s.geometry.height = 1.0;
+  s.geometry.spacing = 0.1;
+  s.soil.model = SoilSpec::Model::hencky;
+  s.soil.lame_lambda = 10e6;
+  s.soil.shear_modulus = 4e6;
+  s.soil.solid_density = 2700.0;
+  s.soil.porosity = 0.3;
+  s.water.bulk_modulus = 2.2e9;
+  s.water.permeability = 1e-3;
+  s.time.end = 1.0;
+  return s;
+}
+
+Model block() {
+  const Scene s = block_scene();
+  Model m = build_model(s, discretise(s.geometry, s.file));
+  initialise(m);
+  return m;
+}
+
+// Nodes move by x -> A x + b in one increment; phases 2 and 3 of the step.
+void map_nodes(Model& m, const double A[2][2], double bx, double by) {
+  Nodes& n = m.nodes;
+  for (std::size_t a = 0; a < n.count; ++a) {
+    n.dux[a] = (A[0][0] - 1.0) * n.x[a] + A[0][1] * n.y[a] + bx;
+    n.duy[a] = A[1][0] * n.x[a] + (A[1][1] - 1.0) * n.y[a] + by;
+    n.dwx[a] = n.dwy[a] = 0.0;
+  }
+  move(m.nodes, m.points, m.shape);
+  deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w);
+}
+
+double max_abs_diff(const Array& a, double value) {
+  double worst = 0.0;
+  for (double x : a) worst = std::max(worst, std::abs(x - value));
+  return worst;
+}
+
+}  // namespace
+
+TEST(Kinematics, RigidTranslationLeavesFIdentity) {
+  Model m = block();
+  const Array x0 = m.points.x, y0 = m.points.y;
+  const double I[2][2] = {{1, 0}, {0, 1}};
+  map_nodes(m, I, 0.3, -0.2);
+  EXPECT_LE(max_abs_diff(m.points.Fxx, 1.0), 1e-14);
+  EXPECT_LE(max_abs_diff(m.points.Fyy, 1.0), 1e-14);
+  EXPECT_LE(max_abs_diff(m.points.Fxy, 0.0), 1e-14);
+  EXPECT_LE(max_abs_diff(m.points.Fyx, 0.0), 1e-14);
+  for (std::size_t p = 0; p < m.points.count; ++p) {
+    EXPECT_NEAR(m.points.x[p], x0[p] + 0.3, 1e-13);
+    EXPECT_NEAR(m.points.y[p], y0[p] - 0.2, 1e-13);
+  }
+}
+
+TEST(Kinematics, RigidRotationGivesRotationWithUnitJ) {
+  Model m = block();
+  const double t = 0.4, c = std::cos(t), s = std::sin(t);
+  const double R[2][2] = {{c, -s}, {s, c}};
+  map_nodes(m, R, 0.0, 0.0);
+  EXPECT_LE(max_abs_diff(m.points.Fxx, c), 1e-12);
+  EXPECT_LE(max_abs_diff(m.points.Fxy, -s), 1e-12);
+  EXPECT_LE(max_abs_diff(m.points.Fyx, s), 1e-12);
+  EXPECT_LE(max_abs_diff(m.points.Fyy, c), 1e-12);
+  EXPECT_LE(max_abs_diff(m.points.J, 1.0), 1e-12);
+}
+
+TEST(Kinematics, AffineMapIsReproducedExactly) {
+  Model m = block();
+  const double A[2][2] = {{1.1, 0.2}, {-0.05, 0.9}};
+  map_nodes(m, A, 0.01, 0.02);
+  const double det = 1.1 * 0.9 + 0.2 * 0.05;
+  EXPECT_LE(max_abs_diff(m.points.Fxx, 1.1), 1e-12);
+  EXPECT_LE(max_abs_diff(m.points.Fxy, 0.2), 1e-12);
+  EXPECT_LE(max_abs_diff(m.points.Fyx, -0.05), 1e-12);
+  EXPECT_LE(max_abs_diff(m.points.Fyy, 0.9), 1e-12);
+  for (std::size_t p = 0; p < m.points.count; ++p) {
+    EXPECT_NEAR(m.points.volume[p], det * m.points.volume0[p], 1e-12 * m.points.volume0[p]);
+  }
+}
+
+TEST(Kinematics, LumpedMassEqualsPointMassAndSolidMassIsConstant) {
+  Model m = block();
+  auto nodal_mass = [&] { return ordered_sum(m.nodes.count, [&](std::size_t a) { return m.nodes.mass_mixture[a]; }); };
+  auto point_mass = [&] { return ordered_sum(m.points.count, [&](std::size_t p) { return m.point_mass[p]; }); };
+  auto solid_mass = [&] {
+    return ordered_sum(m.points.count, [&](std::size_t p) {
+      return (1.0 - m.points.porosity[p]) * m.solid_density * m.points.volume[p];
+    });
+  };
+  const double solid0 = solid_mass();
+  EXPECT_NEAR(nodal_mass(), point_mass(), 1e-12 * point_mass());
+  const double A[2][2] = {{0.9, 0.1}, {0.0, 0.8}};
+  map_nodes(m, A, 0.0, 0.0);
+  update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
+                       m.grain_bulk_modulus);
+  reconnect(m);
+  lump_masses(m);
+  EXPECT_NEAR(nodal_mass(), point_mass(), 1e-12 * point_mass());
+  EXPECT_NEAR(solid_mass(), solid0, 1e-12 * solid0);
+  EXPECT_LT(point_mass(), ordered_sum(m.points.count, [&](std::size_t p) {
+              return m.points.volume0[p] * (0.3 * 1000.0 + 0.7 * 2700.0);
+            }));  // water left the compressed body
+}
+
+TEST(Kinematics, PrestressedBodyRotatesObjectively) {
+  Model m = block();
+  const double S[2][2] = {{1.05, 0.0}, {0.02, 0.97}};
+  map_nodes(m, S, 0.0, 0.0);
+  effective_stress(m);
+  const Array sxx = m.points.sxx, syy = m.points.syy, sxy = m.points.sxy, szz = m.points.szz;
+  reconnect(m);  // shape functions at the stretched configuration, as every step does
+  const double t = 0.9, c = std::cos(t), s = std::sin(t);
+  const double R[2][2] = {{c, -s}, {s, c}};
+  map_nodes(m, R, 0.0, 0.0);
+  effective_stress(m);
+  for (std::size_t p = 0; p < m.points.count; ++p) {
+    const double scale = std::abs(sxx[p]) + std::abs(syy[p]) + std::abs(sxy[p]);
+    EXPECT_NEAR(m.points.sxx[p], c * c * sxx[p] - 2 * c * s * sxy[p] + s * s * syy[p], 1e-10 * scale);
+    EXPECT_NEAR(m.points.syy[p], s * s * sxx[p] + 2 * c * s * sxy[p] + c * c * syy[p], 1e-10 * scale);
+    EXPECT_NEAR(m.points.sxy[p], c * s * (sxx[p] - syy[p]) + (c * c - s * s) * sxy[p], 1e-10 * scale);
+    EXPECT_NEAR(m.points.szz[p], szz[p], 1e-10 * scale);
+  }
+}
+
+TEST(Kinematics, FreeBodyInUniformMotionKeepsMomentumAndShape) {
+  Model m = block();
+  for (std::size_t a = 0; a < m.nodes.count; ++a) {
+    m.nodes.vx[a] = 2.0;
+    m.nodes.vy[a] = -1.0;
+  }
+  ASSERT_TRUE(accelerations(m, 0.0, 1e-4));
+  auto momentum = [&](const Array& v) {
+    return ordered_sum(m.nodes.count, [&](std::size_t a) { return m.nodes.mass_mixture[a] * v[a]; });
+  };
+  const double px = momentum(m.nodes.vx), py = momentum(m.nodes.vy);
+  PhaseSeconds seconds{};
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(explicit_step(m, 1e-4, seconds));
+  EXPECT_NEAR(momentum(m.nodes.vx), px, 1e-10 * std::abs(px));
+  EXPECT_NEAR(momentum(m.nodes.vy), py, 1e-10 * std::abs(py));
+  EXPECT_LE(max_abs_diff(m.points.J, 1.0), 1e-12);
+}

@@ -1,0 +1,504 @@
+// LME shape functions and the reconnect phase, against the unit-test table of reference §6.1.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/lme.hpp"
+
+namespace {
+
+using otm::LmeSettings;
+
+struct NodeSet {
+  std::vector<double> x, y;
+  int size() const { return static_cast<int>(x.size()); }
+};
+
+// nx * ny nodes at spacing h from the origin.
+NodeSet grid(int nx, int ny, double h) {
+  NodeSet s;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      s.x.push_back(i * h);
+      s.y.push_back(j * h);
+    }
+  }
+  return s;
+}
+
+NodeSet within(const NodeSet& all, double x, double y, double radius) {
+  NodeSet s;
+  for (int a = 0; a < all.size(); ++a) {
+    if (std::hypot(all.x[a] - x, all.y[a] - y) <= radius) {
+      s.x.push_back(all.x[a]);
+      s.y.push_back(all.y[a]);
+    }
+  }
+  return s;
+}
+
+struct Shape {
+  std::vector<double> N, dNdx, dNdy;
+  double lambda[2] = {0.0, 0.0};
+  int iterations = -1;
+};
+
+Shape solve(const NodeSet& nodes, double x, double y, const LmeSettings& settings,
+            const double* warm_start = nullptr) {
+  Shape s;
+  s.N.resize(nodes.x.size());
+  s.dNdx.resize(nodes.x.size());
+  s.dNdy.resize(nodes.x.size());
+  if (warm_start) {
+    s.lambda[0] = warm_start[0];
+    s.lambda[1] = warm_start[1];
+  }
+  s.iterations =
+      otm::lme_shape_functions(x, y, nodes.x.data(), nodes.y.data(), nodes.size(), settings,
+                               s.lambda, s.N.data(), s.dNdx.data(), s.dNdy.data());
+  return s;
+}
+
+LmeSettings settings_for(double gamma, double h = 1.0) {
+  LmeSettings s;
+  s.gamma = gamma;
+  s.spacing = h;
+  return s;
+}
+
+constexpr double kGammas[] = {0.8, 1.8, 4.0};
+constexpr double kMaxP[] = {0.220491, 0.404903, 0.488534};  // reference §6.1
+
+TEST(LmeSettings, SupportRadiusMatchesReference) {
+  const double r6[] = {4.156, 2.770, 1.859};
+  const double r12[] = {5.877, 3.918, 2.628};
+  for (int g = 0; g < 3; ++g) {
+    LmeSettings s = settings_for(kGammas[g], 2.0);
+    EXPECT_NEAR(s.support_radius(), 2.0 * r6[g], 2e-3);
+    s.tolerance = 1e-12;
+    EXPECT_NEAR(s.support_radius(), 2.0 * r12[g], 2e-3);
+  }
+}
+
+// Reference §6.1 table at x = (4.3, 5.7) on the 11 x 11 unit grid, with all nodes and with the
+// support-radius truncation; also at a non-unit spacing, where every tolerance scales with h.
+TEST(LmeShapeFunctions, ReferenceTableAtInteriorPoint) {
+  for (const double h : {1.0, 0.25}) {
+    const NodeSet all = grid(11, 11, h);
+    const double x = 4.3 * h, y = 5.7 * h;
+    for (int g = 0; g < 3; ++g) {
+      for (const bool truncated : {false, true}) {
+        const LmeSettings settings = settings_for(kGammas[g], h);
+        const NodeSet nodes = truncated ? within(all, x, y, settings.support_radius()) : all;
+        SCOPED_TRACE("h = " + std::to_string(h) + ", gamma = " + std::to_string(kGammas[g]) +
+                     (truncated ? ", truncated" : ", all nodes"));
+        const Shape s = solve(nodes, x, y, settings);
+        ASSERT_GE(s.iterations, 0);
+        EXPECT_LE(s.iterations, 10);
+
+        double sum = 0.0, sx = 0.0, sy = 0.0, gx = 0.0, gy = 0.0, max_p = 0.0, min_p = 1.0;
+        double xgx = 0.0, xgy = 0.0, ygx = 0.0, ygy = 0.0;
+        for (int a = 0; a < nodes.size(); ++a) {
+          sum += s.N[a];
+          sx += s.N[a] * nodes.x[a];
+          sy += s.N[a] * nodes.y[a];
+          gx += s.dNdx[a];
+          gy += s.dNdy[a];
+          xgx += nodes.x[a] * s.dNdx[a];
+          xgy += nodes.x[a] * s.dNdy[a];
+          ygx += nodes.y[a] * s.dNdx[a];
+          ygy += nodes.y[a] * s.dNdy[a];
+          max_p = std::max(max_p, s.N[a]);
+          min_p = std::min(min_p, s.N[a]);
+        }
+        const double unity = std::abs(sum - 1.0);
+        const double linear = std::hypot(sx - x, sy - y) / h;
+        const double grad_sum = std::hypot(gx, gy) * h;
+        const double identity =
+            std::max({std::abs(xgx - 1.0), std::abs(xgy), std::abs(ygx), std::abs(ygy - 1.0)});
+        EXPECT_LE(unity, 1e-13);
+        EXPECT_LE(linear, 1e-12);
+        EXPECT_LE(grad_sum, 1e-12);
+        EXPECT_LE(identity, 1e-12);
+        EXPECT_GE(min_p, 0.0);
+        // Truncation drops functions below tol = 1e-6 of the maximum.
+        EXPECT_NEAR(max_p, kMaxP[g], truncated ? 2e-5 : 1e-6);
+
+        // The returned multiplier reproduces N through the definition (with std::exp).
+        double z = 0.0, exp_error = 0.0;
+        std::vector<double> f(nodes.x.size());
+        for (int a = 0; a < nodes.size(); ++a) {
+          const double dx = x - nodes.x[a], dy = y - nodes.y[a];
+          f[a] = -settings.beta() * (dx * dx + dy * dy) + s.lambda[0] * dx + s.lambda[1] * dy;
+          z += std::exp(f[a]);
+        }
+        for (int a = 0; a < nodes.size(); ++a) {
+          exp_error = std::max(exp_error, std::abs(std::exp(f[a]) / z - s.N[a]));
+        }
+        EXPECT_LE(exp_error, 1e-14);
+
+        // Central differences, lambda re-solved at the perturbed points with a tight tolerance.
+        LmeSettings tight = settings;
+        tight.newton_tolerance = 1e-14;
+        const double delta = 1e-6 * h;
+        double fd_error = 0.0;
+        for (int dir = 0; dir < 2; ++dir) {
+          const double ex = dir == 0 ? delta : 0.0, ey = dir == 1 ? delta : 0.0;
+          const Shape plus = solve(nodes, x + ex, y + ey, tight);
+          const Shape minus = solve(nodes, x - ex, y - ey, tight);
+          ASSERT_GE(plus.iterations, 0);
+          ASSERT_GE(minus.iterations, 0);
+          for (int a = 0; a < nodes.size(); ++a) {
+            const double fd = (plus.N[a] - minus.N[a]) / (2.0 * delta);
+            const double exact = dir == 0 ? s.dNdx[a] : s.dNdy[a];
+            fd_error = std::max(fd_error, std::abs(fd - exact) * h);
+          }
+        }
+        EXPECT_LE(fd_error, 1e-7);
+        std::printf(
+            "[lme] h=%.2f gamma=%.1f %-9s n=%3d it=%d |sum-1|=%.1e lin=%.1e sum_grad=%.1e "
+            "x(x)grad-I=%.1e fd=%.1e max_p=%.7f |N-p(lambda)|=%.1e\n",
+            h, kGammas[g], truncated ? "truncated" : "all", nodes.size(), s.iterations, unity,
+            linear, grad_sum, identity, fd_error, max_p, exp_error);
+      }
+    }
+  }
+}
+
+// Reference §6.1: on the edge y = 0 the interior nodes' functions vanish like the distance
+// to the edge (weak Kronecker delta); at a corner the corner node's function tends to 1.
+TEST(LmeShapeFunctions, WeakKroneckerDeltaOnTheBoundary) {
+  const NodeSet all = grid(11, 11, 1.0);
+  const double eps = 1e-9;
+  for (int g = 0; g < 3; ++g) {
+    for (const bool truncated : {false, true}) {
+      SCOPED_TRACE("gamma = " + std::to_string(kGammas[g]) + (truncated ? ", truncated" : ""));
+      const LmeSettings settings = settings_for(kGammas[g]);
+      const NodeSet edge_nodes = truncated ? within(all, 5.3, eps, settings.support_radius()) : all;
+      const Shape edge = solve(edge_nodes, 5.3, eps, settings);
+      ASSERT_GE(edge.iterations, 0);
+      double interior = 0.0, sum = 0.0, xgx = 0.0, xgy = 0.0, ygx = 0.0, ygy = 0.0;
+      for (int a = 0; a < edge_nodes.size(); ++a) {
+        if (edge_nodes.y[a] > 0.0) interior += edge.N[a];
+        sum += edge.N[a];
+        EXPECT_GE(edge.N[a], 0.0);
+        xgx += edge_nodes.x[a] * edge.dNdx[a];
+        xgy += edge_nodes.x[a] * edge.dNdy[a];
+        ygx += edge_nodes.y[a] * edge.dNdx[a];
+        ygy += edge_nodes.y[a] * edge.dNdy[a];
+      }
+      EXPECT_LE(interior, 10.0 * eps);
+      EXPECT_NEAR(sum, 1.0, 1e-13);
+      // The gradients stay consistent next to the boundary, where J_yy ~ eps.
+      const double identity =
+          std::max({std::abs(xgx - 1.0), std::abs(xgy), std::abs(ygx), std::abs(ygy - 1.0)});
+      EXPECT_LE(identity, 1e-12);
+
+      const NodeSet corner_nodes =
+          truncated ? within(all, eps, eps, settings.support_radius()) : all;
+      const Shape corner = solve(corner_nodes, eps, eps, settings);
+      ASSERT_GE(corner.iterations, 0);
+      double p_corner = 0.0;
+      for (int a = 0; a < corner_nodes.size(); ++a) {
+        if (corner_nodes.x[a] == 0.0 && corner_nodes.y[a] == 0.0) p_corner = corner.N[a];
+      }
+      EXPECT_GE(p_corner, 1.0 - 10.0 * eps);
+      std::printf(
+          "[lme] gamma=%.1f %-9s edge: interior sum=%.2e (eps=%.0e, %d it) x(x)grad-I=%.1e; "
+          "corner p=1-%.1e (%d it)\n",
+          kGammas[g], truncated ? "truncated" : "all", interior, eps, edge.iterations, identity,
+          1.0 - p_corner, corner.iterations);
+    }
+  }
+}
+
+// Reference §6.1 FE limit (1D nodes 0..5 at x = 2.25). On a tensor-product grid with all nodes
+// the 2D LME functions are products of 1D ones (the exponent and both constraints separate),
+// so the column sums of a 6 x 11 grid at (2.25, 5) are the 1D functions of nodes 0..5.
+TEST(LmeShapeFunctions, FiniteElementLimitIn1D) {
+  const NodeSet nodes = grid(6, 11, 1.0);
+  const auto columns = [&](double gamma) {
+    LmeSettings settings = settings_for(gamma);
+    const Shape s = solve(nodes, 2.25, 5.0, settings);
+    EXPECT_GE(s.iterations, 0) << "gamma = " << gamma;
+    std::vector<double> p(6, 0.0);
+    for (int a = 0; a < nodes.size(); ++a) p[static_cast<std::size_t>(nodes.x[a])] += s.N[a];
+    return std::make_pair(p, s);
+  };
+
+  const std::vector<double> regression = {0.008802, 0.144679, 0.480127,
+                                          0.321688, 0.043515, 0.001188};
+  const std::vector<double> p08 = columns(0.8).first;
+  for (int a = 0; a < 6; ++a) EXPECT_NEAR(p08[a], regression[a], 1e-6) << "node " << a;
+
+  const std::vector<double> p4 = columns(4.0).first;
+  EXPECT_NEAR(p4[2], 0.748529, 1e-6);
+  EXPECT_NEAR(p4[3], 0.250693, 1e-6);
+
+  // gamma = 30: the linear hat functions, in 1D and (on the grid line y = 5, where the
+  // limit is unique) in 2D.
+  const auto [p30, s30] = columns(30.0);
+  const std::vector<double> hat = {0.0, 0.0, 0.75, 0.25, 0.0, 0.0};
+  double error_1d = 0.0, error_2d = 0.0;
+  for (int a = 0; a < 6; ++a) error_1d = std::max(error_1d, std::abs(p30[a] - hat[a]));
+  for (int a = 0; a < nodes.size(); ++a) {
+    const double hat_2d = nodes.y[a] == 5.0 ? hat[static_cast<std::size_t>(nodes.x[a])] : 0.0;
+    error_2d = std::max(error_2d, std::abs(s30.N[a] - hat_2d));
+  }
+  EXPECT_LE(error_1d, 1e-6);
+  EXPECT_LE(error_2d, 1e-6);
+  std::printf("[lme] FE limit gamma=30: max|p-hat| 1D=%.2e 2D=%.2e (%d it); gamma=0.8 p=", error_1d,
+              error_2d, s30.iterations);
+  for (double v : p08) std::printf("%.6f ", v);
+  std::printf("\n");
+}
+
+TEST(LmeShapeFunctions, FailsOutsideTheConvexHull) {
+  const NodeSet all = grid(11, 11, 1.0);
+  const LmeSettings settings = settings_for(1.8);
+  // Exactly on the boundary no finite multiplier exists (lambda -> infinity).
+  for (const auto& [x, y] :
+       {std::make_pair(-0.5, 5.0), std::make_pair(5.0, 10.01), std::make_pair(5.3, 0.0),
+        std::make_pair(0.0, 0.0), std::make_pair(-1e-3, -1e-3), std::make_pair(12.0, 12.0)}) {
+    SCOPED_TRACE("x = (" + std::to_string(x) + ", " + std::to_string(y) + ")");
+    const double warm[2] = {0.3, -0.2};
+    const Shape s = solve(all, x, y, settings, warm);
+    EXPECT_EQ(s.iterations, -1);
+    EXPECT_EQ(s.lambda[0], 0.3);  // the multiplier is left alone on failure
+    EXPECT_EQ(s.lambda[1], -0.2);
+  }
+  // No nodes, and collinear nodes (an empty interior).
+  EXPECT_EQ(solve(NodeSet{}, 1.0, 1.0, settings).iterations, -1);
+  const NodeSet line = {{0.0, 1.0, 2.0, 3.0}, {0.0, 0.0, 0.0, 0.0}};
+  EXPECT_EQ(solve(line, 1.5, 0.0, settings).iterations, -1);
+}
+
+TEST(LmeShapeFunctions, WarmStartReducesIterations) {
+  const NodeSet all = grid(11, 11, 1.0);
+  for (const double gamma : kGammas) {
+    const LmeSettings settings = settings_for(gamma);
+    const Shape first = solve(all, 4.3, 5.7, settings);
+    ASSERT_GE(first.iterations, 0);
+    // A small move of the point, as between two explicit steps.
+    const Shape cold = solve(all, 4.31, 5.68, settings);
+    const Shape warm = solve(all, 4.31, 5.68, settings, first.lambda);
+    ASSERT_GE(warm.iterations, 0);
+    // At gamma = 0.8 one step from lambda = 0 already converges.
+    if (gamma < 1.0) {
+      EXPECT_LE(warm.iterations, cold.iterations);
+    } else {
+      EXPECT_LT(warm.iterations, cold.iterations) << "gamma = " << gamma;
+    }
+    for (std::size_t a = 0; a < cold.N.size(); ++a) EXPECT_NEAR(warm.N[a], cold.N[a], 1e-12);
+    // Already converged: no iteration at all.
+    EXPECT_EQ(solve(all, 4.3, 5.7, settings, first.lambda).iterations, 0);
+    // A stale warm start far from the solution is recovered by the cold-start retry.
+    const double stale[2] = {1e3, -1e3};
+    EXPECT_GE(solve(all, 4.3, 5.7, settings, stale).iterations, 0);
+    std::printf("[lme] gamma=%.1f moved point: cold %d it, warm %d it\n", gamma, cold.iterations,
+                warm.iterations);
+  }
+}
+
+// A block of nodes on a jittered grid of spacing h, points at the barycentres of two triangles
+// per cell.
+struct Block {
+  otm::Nodes nodes;
+  otm::Points points;
+};
+
+Block make_block(int cells_x, int cells_y, double h, unsigned seed) {
+  Block b;
+  const int nx = cells_x + 1, ny = cells_y + 1;
+  b.nodes.resize(static_cast<std::size_t>(nx * ny));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.1 * h, 0.1 * h);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t a = static_cast<std::size_t>(j * nx + i);
+      const bool boundary = i == 0 || j == 0 || i == nx - 1 || j == ny - 1;
+      b.nodes.x[a] = i * h + (boundary ? 0.0 : jitter(rng));
+      b.nodes.y[a] = j * h + (boundary ? 0.0 : jitter(rng));
+    }
+  }
+  b.points.resize(static_cast<std::size_t>(2 * cells_x * cells_y));
+  std::size_t p = 0;
+  for (int j = 0; j < cells_y; ++j) {
+    for (int i = 0; i < cells_x; ++i) {
+      const std::size_t a = static_cast<std::size_t>(j * nx + i);
+      const std::size_t corners[2][3] = {{a, a + 1, a + 1 + nx}, {a, a + 1 + nx, a + nx}};
+      for (const auto& t : corners) {
+        b.points.x[p] = (b.nodes.x[t[0]] + b.nodes.x[t[1]] + b.nodes.x[t[2]]) / 3.0;
+        b.points.y[p] = (b.nodes.y[t[0]] + b.nodes.y[t[1]] + b.nodes.y[t[2]]) / 3.0;
+        ++p;
+      }
+    }
+  }
+  return b;
+}
+
+LmeSettings block_settings(double h) {
+  LmeSettings s = settings_for(1.8, h);
+  return s;
+}
+
+class ThreadCount {
+ public:
+  explicit ThreadCount(int n) : previous_(omp_get_max_threads()) { omp_set_num_threads(n); }
+  ~ThreadCount() { omp_set_num_threads(previous_); }
+
+ private:
+  int previous_;
+};
+
+TEST(LmeShapeTable, TableIsConsistentAndComplete) {
+  const double h = 0.5;
+  Block b = make_block(12, 8, h, 7);
+  const LmeSettings settings = block_settings(h);
+  otm::NeighbourSearch search(otm::NeighbourSearch::Method::cell_list, settings.support_radius(),
+                              0.1 * settings.support_radius());
+  otm::ShapeTable table;
+  otm::compute_shape_table(b.points, b.nodes, search, settings, table);
+
+  ASSERT_EQ(table.points(), b.points.count);
+  ASSERT_EQ(table.offset[0], 0);
+  std::vector<int> expected;
+  double worst_unity = 0.0, worst_linear = 0.0;
+  for (std::size_t p = 0; p < b.points.count; ++p) {
+    otm::brute_force_neighbours(b.nodes.x, b.nodes.y, b.points.x[p], b.points.y[p],
+                                settings.support_radius(), expected);
+    const std::vector<int> got(table.node.begin() + table.offset[p],
+                               table.node.begin() + table.offset[p + 1]);
+    ASSERT_EQ(got, expected) << "point " << p;
+    double sum = 0.0, sx = 0.0, sy = 0.0;
+    for (int e = table.offset[p]; e < table.offset[p + 1]; ++e) {
+      sum += table.N[e];
+      sx += table.N[e] * b.nodes.x[table.node[e]];
+      sy += table.N[e] * b.nodes.y[table.node[e]];
+    }
+    worst_unity = std::max(worst_unity, std::abs(sum - 1.0));
+    worst_linear = std::max(worst_linear, std::hypot(sx - b.points.x[p], sy - b.points.y[p]) / h);
+  }
+  EXPECT_LE(worst_unity, 1e-13);
+  EXPECT_LE(worst_linear, 1e-12);
+
+  // Transpose: every entry exactly once, under its node, in ascending point order.
+  ASSERT_EQ(table.node_offset.size(), b.nodes.count + 1);
+  std::vector<int> seen(table.entries(), 0);
+  for (std::size_t a = 0; a < b.nodes.count; ++a) {
+    for (int k = table.node_offset[a]; k < table.node_offset[a + 1]; ++k) {
+      const int e = table.node_entry[k];
+      ++seen[e];
+      EXPECT_EQ(table.node[e], static_cast<int>(a));
+      const int p = table.node_entry_point[k];
+      EXPECT_TRUE(table.offset[p] <= e && e < table.offset[p + 1]);
+      if (k > table.node_offset[a]) {
+        EXPECT_LT(table.node_entry_point[k - 1], p);
+      }
+    }
+  }
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+
+  // The next step reuses the storage and warm-starts from the stored multipliers.
+  const int* node_data = table.node.data();
+  const double* n_data = table.N.data();
+  const int* transpose_data = table.node_entry.data();
+  for (std::size_t p = 0; p < b.points.count; ++p) b.points.x[p] += 1e-3 * h;
+  otm::compute_shape_table(b.points, b.nodes, search, settings, table);
+  EXPECT_EQ(node_data, table.node.data());
+  EXPECT_EQ(n_data, table.N.data());
+  EXPECT_EQ(transpose_data, table.node_entry.data());
+}
+
+TEST(LmeShapeTable, IndependentOfThreadCount) {
+  const double h = 0.5;
+  const Block initial = make_block(16, 10, h, 11);
+  const LmeSettings settings = block_settings(h);
+  const auto run = [&](int threads, otm::NeighbourSearch::Method method) {
+    ThreadCount scope(threads);
+    Block b = initial;
+    otm::NeighbourSearch search(method, settings.support_radius(), 0.1 * settings.support_radius());
+    otm::ShapeTable table;
+    otm::compute_shape_table(b.points, b.nodes, search, settings, table);
+    return std::make_pair(table, b.points);
+  };
+  const auto [one, points_one] = run(1, otm::NeighbourSearch::Method::cell_list);
+  for (const auto& [threads, method] :
+       {std::make_pair(2, otm::NeighbourSearch::Method::cell_list),
+        std::make_pair(2, otm::NeighbourSearch::Method::kd_tree),
+        std::make_pair(3, otm::NeighbourSearch::Method::cell_list)}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    const auto [two, points_two] = run(threads, method);
+    EXPECT_EQ(one.offset, two.offset);
+    EXPECT_EQ(one.node, two.node);
+    EXPECT_EQ(one.N, two.N);  // bitwise
+    EXPECT_EQ(one.dNdx, two.dNdx);
+    EXPECT_EQ(one.dNdy, two.dNdy);
+    EXPECT_EQ(one.node_offset, two.node_offset);
+    EXPECT_EQ(one.node_entry, two.node_entry);
+    EXPECT_EQ(one.node_entry_point, two.node_entry_point);
+    EXPECT_EQ(points_one.lambda_x, points_two.lambda_x);
+    EXPECT_EQ(points_one.lambda_y, points_two.lambda_y);
+  }
+}
+
+TEST(LmeShapeTable, TransposeOfEmptyAndSparseTables) {
+  otm::ShapeTable table;
+  table.build_transpose(3);
+  EXPECT_EQ(table.node_offset, (std::vector<int>{0, 0, 0, 0}));
+  // Three points over five nodes, node 2 unused, on 1..3 threads.
+  table.offset = {0, 2, 2, 5};
+  table.node = {1, 4, 0, 1, 3};
+  for (const int threads : {1, 2, 3}) {
+    ThreadCount scope(threads);
+    table.build_transpose(5);
+    EXPECT_EQ(table.node_offset, (std::vector<int>{0, 1, 3, 3, 4, 5}));
+    EXPECT_EQ(table.node_entry, (std::vector<int>{2, 0, 3, 4, 1}));
+    EXPECT_EQ(table.node_entry_point, (std::vector<int>{2, 0, 2, 2, 0}));
+  }
+}
+
+TEST(LmeShapeTable, FailureNamesTheLowestFailingPoint) {
+  const double h = 0.5;
+  Block b = make_block(8, 8, h, 3);
+  const LmeSettings settings = block_settings(h);
+  otm::NeighbourSearch search(otm::NeighbourSearch::Method::cell_list, settings.support_radius(),
+                              0.1 * settings.support_radius());
+  otm::ShapeTable table;
+  ThreadCount scope(2);
+
+  // Outside the block, but with nodes within the support radius.
+  b.points.x[90] = -0.2 * h;
+  b.points.x[37] = 8.0 * h + 0.3 * h;
+  try {
+    otm::compute_shape_table(b.points, b.nodes, search, settings, table);
+    FAIL() << "expected LmeFailure";
+  } catch (const otm::LmeFailure& failure) {
+    EXPECT_EQ(failure.point, 37u);
+    EXPECT_EQ(failure.x, b.points.x[37]);
+    EXPECT_EQ(failure.y, b.points.y[37]);
+    const std::string message = failure.what();
+    EXPECT_NE(message.find("point 37"), std::string::npos) << message;
+    EXPECT_NE(message.find("outside the convex hull"), std::string::npos) << message;
+  }
+
+  // Far away from every node: no neighbours at all.
+  b.points.x[5] = 100.0;
+  try {
+    otm::compute_shape_table(b.points, b.nodes, search, settings, table);
+    FAIL() << "expected LmeFailure";
+  } catch (const otm::LmeFailure& failure) {
+    EXPECT_EQ(failure.point, 5u);
+    const std::string message = failure.what();
+    EXPECT_NE(message.find("no neighbour nodes within the support radius"), std::string::npos)
+        << message;
+  }
+}
+
+}  // namespace
