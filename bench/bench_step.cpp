@@ -68,5 +68,10 @@ void BM_ExplicitStep(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ExplicitStep)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_ExplicitStep)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);

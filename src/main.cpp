@@ -88,8 +88,8 @@ int main(int argc, char** argv) {
     if (r.exit_code != otm::kExitOk) {
       std::fprintf(stderr, "otmsoil: %s\n", r.message.c_str());
     } else {
-      std::fprintf(stderr, "otmsoil: %s: %ld steps to t = %g s; output in %s\n",
-                   r.status.c_str(), r.steps, r.time, r.output_dir.c_str());
+      std::fprintf(stderr, "otmsoil: %s: %ld steps to t = %g s; output in %s\n", r.status.c_str(),
+                   r.steps, r.time, r.output_dir.c_str());
     }
     return r.exit_code;
   } catch (const otm::SceneError& e) {

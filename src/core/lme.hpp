@@ -15,9 +15,9 @@
 namespace otm {
 
 struct LmeSettings {
-  double gamma = 1.8;          // locality; beta = gamma / h^2
-  double tolerance = 1e-6;     // shape functions below this are cut off
-  double spacing = 1.0;        // nominal node spacing h [m]
+  double gamma = 1.8;               // locality; beta = gamma / h^2
+  double tolerance = 1e-6;          // shape functions below this are cut off
+  double spacing = 1.0;             // nominal node spacing h [m]
   double newton_tolerance = 1e-12;  // stop when |r| < newton_tolerance * h
   int max_iterations = 50;
 

@@ -4,8 +4,29 @@ namespace otm {
 
 void Nodes::resize(std::size_t n) {
   count = n;
-  for (Array* a : {&x, &y, &x0, &y0, &ux, &uy, &wx, &wy, &vx, &vy, &wvx, &wvy, &ax, &ay, &wax,
-                   &way, &dux, &duy, &dwx, &dwy, &mass_mixture, &mass_water, &mass_water_over_n,
+  for (Array* a : {&x,
+                   &y,
+                   &x0,
+                   &y0,
+                   &ux,
+                   &uy,
+                   &wx,
+                   &wy,
+                   &vx,
+                   &vy,
+                   &wvx,
+                   &wvy,
+                   &ax,
+                   &ay,
+                   &wax,
+                   &way,
+                   &dux,
+                   &duy,
+                   &dwx,
+                   &dwy,
+                   &mass_mixture,
+                   &mass_water,
+                   &mass_water_over_n,
                    &drag}) {
     a->assign(n, 0.0);
   }
@@ -20,9 +41,28 @@ void Nodes::resize(std::size_t n) {
 
 void Points::resize(std::size_t n) {
   count = n;
-  for (Array* a : {&x, &y, &x0, &y0, &volume, &volume0, &Fxy, &Fyx, &J, &porosity, &porosity0,
-                   &density, &permeability, &pore_pressure, &pore_pressure0, &sxx, &syy, &szz,
-                   &sxy, &div_w, &lambda_x, &lambda_y}) {
+  for (Array* a : {&x,
+                   &y,
+                   &x0,
+                   &y0,
+                   &volume,
+                   &volume0,
+                   &Fxy,
+                   &Fyx,
+                   &J,
+                   &porosity,
+                   &porosity0,
+                   &density,
+                   &permeability,
+                   &pore_pressure,
+                   &pore_pressure0,
+                   &sxx,
+                   &syy,
+                   &szz,
+                   &sxy,
+                   &div_w,
+                   &lambda_x,
+                   &lambda_y}) {
     a->assign(n, 0.0);
   }
   Fxx.assign(n, 1.0);

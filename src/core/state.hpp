@@ -31,10 +31,10 @@ struct Nodes {
   Array dwx, dwy;  // relative water displacement increment of the current step [m]
 
   // Lumped nodal quantities (reference §6.4), gathered from the points every step.
-  Array mass_mixture;         // sum N rho V [kg]
-  Array mass_water;           // sum N rho_w V [kg]
-  Array mass_water_over_n;    // sum N rho_w / n V [kg]
-  Array drag;                 // sum N rho_w g / k V [kg/s]
+  Array mass_mixture;       // sum N rho V [kg]
+  Array mass_water;         // sum N rho_w V [kg]
+  Array mass_water_over_n;  // sum N rho_w / n V [kg]
+  Array drag;               // sum N rho_w g / k V [kg/s]
 
   // Nodal forces of the current step [N]: total (internal + external) per dof, and
   // the external part alone (for the work balance).
@@ -43,26 +43,27 @@ struct Nodes {
   std::array<Array, 4> reaction;  // support force on prescribed dofs [N]
 
   std::array<std::vector<Constraint>, 4> constraint;
-  std::array<std::vector<int>, 4> prescribed_index;  // into Model::prescribed_velocities, -1 if none
+  std::array<std::vector<int>, 4>
+      prescribed_index;  // into Model::prescribed_velocities, -1 if none
 
   void resize(std::size_t n);
 };
 
 struct Points {
   std::size_t count = 0;
-  Array x, y;               // current position [m]
-  Array x0, y0;             // initial position [m]
-  Array volume, volume0;    // current and initial volume (area x 1 m) [m^3]
-  Array Fxx, Fxy, Fyx, Fyy; // deformation gradient (in-plane), F_zz = 1
-  Array J;                  // det F
+  Array x, y;                // current position [m]
+  Array x0, y0;              // initial position [m]
+  Array volume, volume0;     // current and initial volume (area x 1 m) [m^3]
+  Array Fxx, Fxy, Fyx, Fyy;  // deformation gradient (in-plane), F_zz = 1
+  Array J;                   // det F
   Array porosity, porosity0;
-  Array density;            // mixture density n rho_w + (1 - n) rho_s [kg/m^3]
-  Array permeability;       // hydraulic conductivity k [m/s]
-  Array pore_pressure;      // p_w, positive in compression [Pa]
-  Array pore_pressure0;     // initial (reference) pore pressure p_w0 [Pa]
-  Array sxx, syy, szz, sxy; // effective Cauchy stress sigma', tension positive [Pa]
-  Array div_w;              // accumulated div w (log measure), for output
-  Array lambda_x, lambda_y; // LME Lagrange multipliers (warm start) [1/m]
+  Array density;             // mixture density n rho_w + (1 - n) rho_s [kg/m^3]
+  Array permeability;        // hydraulic conductivity k [m/s]
+  Array pore_pressure;       // p_w, positive in compression [Pa]
+  Array pore_pressure0;      // initial (reference) pore pressure p_w0 [Pa]
+  Array sxx, syy, szz, sxy;  // effective Cauchy stress sigma', tension positive [Pa]
+  Array div_w;               // accumulated div w (log measure), for output
+  Array lambda_x, lambda_y;  // LME Lagrange multipliers (warm start) [1/m]
 
   void resize(std::size_t n);
 };

@@ -19,12 +19,13 @@ Derived derive(const Scene& scene) {
   d.undrained_wave_speed = std::sqrt(d.undrained_modulus / d.mixture_density);
   d.shear_wave_speed = std::sqrt(s.shear_modulus / d.mixture_density);
 
-  // Drag-free Biot waves: A v = c^2 M v, A = [[D+Q, Q], [Q, Q]], M = [[rho, rho_w], [rho_w, rho_w/n]].
+  // Drag-free Biot waves: A v = c^2 M v, A = [[D+Q, Q], [Q, Q]], M = [[rho, rho_w], [rho_w,
+  // rho_w/n]].
   const double D = d.constrained_modulus, Q = d.storage_modulus, rho = d.mixture_density;
   const double rw = w.density, mn = w.density / s.porosity;
-  const double a = rho * mn - rw * rw;                  // det M
+  const double a = rho * mn - rw * rw;  // det M
   const double b = -((D + Q) * mn + Q * rho - 2.0 * Q * rw);
-  const double c = (D + Q) * Q - Q * Q;                 // det A
+  const double c = (D + Q) * Q - Q * Q;  // det A
   const double root = std::sqrt(b * b - 4.0 * a * c);
   d.biot_fast_speed = std::sqrt((-b + root) / (2.0 * a));
   d.biot_slow_speed = std::sqrt((-b - root) / (2.0 * a));

@@ -23,16 +23,18 @@ inline double drag_coefficient(double water_density, double hydraulic_conductivi
   return water_density * kStandardGravity / hydraulic_conductivity;
 }
 // Porosity from solid mass conservation with incompressible grains: n = 1 - (1 - n0)/J.
-inline double porosity_from_J(double porosity0, double J) { return 1.0 - (1.0 - porosity0) / J; }
+inline double porosity_from_J(double porosity0, double J) {
+  return 1.0 - (1.0 - porosity0) / J;
+}
 
 struct Derived {
   double lame_lambda, shear_modulus, bulk_modulus, poisson_ratio;
-  double constrained_modulus;   // D = lambda + 2G (drained, oedometric)
-  double storage_modulus;       // Q
-  double undrained_modulus;     // D + Q
-  double mixture_density;       // rho
-  double undrained_wave_speed;  // V_c = sqrt((D + Q) / rho)
-  double shear_wave_speed;      // sqrt(G / rho)
+  double constrained_modulus;               // D = lambda + 2G (drained, oedometric)
+  double storage_modulus;                   // Q
+  double undrained_modulus;                 // D + Q
+  double mixture_density;                   // rho
+  double undrained_wave_speed;              // V_c = sqrt((D + Q) / rho)
+  double shear_wave_speed;                  // sqrt(G / rho)
   double biot_fast_speed, biot_slow_speed;  // drag-free, reference §2.5
   double consolidation_coefficient;         // c_v = (k / gamma_w) / (1/D + 1/Q)
   double drag;                              // rho_w g / k [Pa s / m^2]

@@ -1,6 +1,7 @@
 #include "scene/geometry.hpp"
 
 #include <gmsh.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -137,9 +138,11 @@ std::mutex& gmsh_mutex() {
   return mutex;
 }
 
+// Gmsh sets the process-wide OpenMP thread count from General.NumThreads: the session
+// restores the caller's count when it ends.
 class GmshSession {
  public:
-  GmshSession() {
+  GmshSession() : omp_threads_(omp_get_max_threads()) {
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.NumThreads", 1);
@@ -149,9 +152,13 @@ class GmshSession {
       gmsh::finalize();
     } catch (...) {  // nothing useful to do while unwinding
     }
+    omp_set_num_threads(omp_threads_);
   }
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  int omp_threads_;
 };
 
 // Runs `body` in a Gmsh session; Gmsh errors (thrown as std::string in Gmsh 4.8, as

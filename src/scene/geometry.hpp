@@ -14,8 +14,9 @@
 namespace otm {
 
 struct BoundaryMesh {
-  std::vector<int> nodes;                    // ascending, unique
-  std::vector<std::array<int, 2>> segments;  // node pairs, body on the left (outward normal (dy,-dx))
+  std::vector<int> nodes;  // ascending, unique
+  std::vector<std::array<int, 2>>
+      segments;  // node pairs, body on the left (outward normal (dy,-dx))
 };
 
 struct Discretisation {
@@ -23,7 +24,7 @@ struct Discretisation {
   std::vector<double> point_x, point_y, point_volume;
   std::vector<std::array<int, 3>> triangles;  // counter-clockwise node ids
   std::map<std::string, BoundaryMesh> boundaries;
-  double spacing = 0.0;                       // nominal node spacing h [m]
+  double spacing = 0.0;  // nominal node spacing h [m]
 };
 
 // Throws SceneError (naming the scene file and geometry key) if the geometry cannot be meshed.

@@ -23,41 +23,41 @@ class SceneError : public std::runtime_error {
 struct GeometrySpec {
   enum class Type { rectangle, polygon, mesh_file };
   Type type = Type::rectangle;
-  double width = 0.0, height = 0.0;            // rectangle [m]
-  std::array<double, 2> origin{0.0, 0.0};      // rectangle lower-left corner [m]
-  std::vector<std::array<double, 2>> vertices; // polygon, counter-clockwise [m]
-  std::vector<std::string> edge_names;         // polygon: name of edge i (vertex i -> i+1)
-  std::string mesh_file;                       // Gmsh .msh (physical lines name boundaries)
-  double spacing = 0.0;                        // nominal node spacing h [m]
+  double width = 0.0, height = 0.0;             // rectangle [m]
+  std::array<double, 2> origin{0.0, 0.0};       // rectangle lower-left corner [m]
+  std::vector<std::array<double, 2>> vertices;  // polygon, counter-clockwise [m]
+  std::vector<std::string> edge_names;          // polygon: name of edge i (vertex i -> i+1)
+  std::string mesh_file;                        // Gmsh .msh (physical lines name boundaries)
+  double spacing = 0.0;                         // nominal node spacing h [m]
 };
 
 struct SoilSpec {
   enum class Model { hencky, neo_hookean_compaction };
   Model model = Model::hencky;
-  double lame_lambda = 0.0;     // [Pa]
-  double shear_modulus = 0.0;   // G [Pa]
-  double solid_density = 0.0;   // rho_s [kg/m^3]
-  double porosity = 0.0;        // initial porosity n0 [-]
+  double lame_lambda = 0.0;          // [Pa]
+  double shear_modulus = 0.0;        // G [Pa]
+  double solid_density = 0.0;        // rho_s [kg/m^3]
+  double porosity = 0.0;             // initial porosity n0 [-]
   double grain_bulk_modulus = 1e34;  // K_s [Pa]; enters Q only (Biot coefficient 1)
 };
 
 struct WaterSpec {
-  double bulk_modulus = 0.0;   // K_w [Pa]
-  double density = 1000.0;     // rho_w [kg/m^3]
-  double permeability = 0.0;   // hydraulic conductivity k [m/s]; drag = rho_w g / k
+  double bulk_modulus = 0.0;  // K_w [Pa]
+  double density = 1000.0;    // rho_w [kg/m^3]
+  double permeability = 0.0;  // hydraulic conductivity k [m/s]; drag = rho_w g / k
 };
 
 // One degree of freedom of a boundary: free, fixed, or moved at a prescribed velocity.
 struct ComponentBC {
   enum class Kind { free, fixed, velocity };
   Kind kind = Kind::free;
-  double velocity = 0.0;        // [m/s], scaled by time_function
+  double velocity = 0.0;  // [m/s], scaled by time_function
   TimeFunction time_function;
 };
 
 struct BoundarySpec {
-  std::array<ComponentBC, 4> dof;        // indexed by otm::Dof: u_x, u_y, w_x, w_y
-  std::optional<double> pore_pressure;   // prescribed p on a drained boundary [Pa]
+  std::array<ComponentBC, 4> dof;       // indexed by otm::Dof: u_x, u_y, w_x, w_y
+  std::optional<double> pore_pressure;  // prescribed p on a drained boundary [Pa]
 };
 
 struct LoadSpec {
@@ -72,19 +72,19 @@ struct BaseAccelerationSpec {
 };
 
 struct TimeSpec {
-  double end = 0.0;                 // [s]
-  double cfl = 0.5;                 // dt = cfl * dt_critical
-  std::optional<double> dt;         // fixed step [s], overrides cfl
+  double end = 0.0;          // [s]
+  double cfl = 0.5;          // dt = cfl * dt_critical
+  std::optional<double> dt;  // fixed step [s], overrides cfl
   std::optional<long> max_steps;
-  int critical_dt_every = 100;      // re-estimate dt_critical every this many steps
+  int critical_dt_every = 100;  // re-estimate dt_critical every this many steps
 };
 
 struct LmeSpec {
-  double gamma = 1.8;        // beta = gamma / h^2
-  double tolerance = 1e-6;   // support radius h sqrt(-ln(tol) / gamma)
+  double gamma = 1.8;       // beta = gamma / h^2
+  double tolerance = 1e-6;  // support radius h sqrt(-ln(tol) / gamma)
   enum class Search { cell_list, kd_tree };
   Search search = Search::cell_list;
-  double skin = 0.3;         // neighbour-bin skin as a fraction of the support radius
+  double skin = 0.3;  // neighbour-bin skin as a fraction of the support radius
 };
 
 struct SolverSpec {
@@ -97,28 +97,28 @@ struct SolverSpec {
 
 struct ProbeSpec {
   std::string name;
-  std::string field;                 // see input/README.md for the list
-  std::array<double, 2> point{0, 0}; // for point fields [m], initial configuration
-  std::string boundary;              // for field "reaction"
+  std::string field;                  // see input/README.md for the list
+  std::array<double, 2> point{0, 0};  // for point fields [m], initial configuration
+  std::string boundary;               // for field "reaction"
 };
 
 struct OutputSpec {
-  long every = 0;           // VTU frame every this many steps (0: use interval)
-  double interval = 0.0;    // or every this many seconds of simulated time
-  bool vtu = true;          // write points.pvd / nodes.pvd
+  long every = 0;         // VTU frame every this many steps (0: use interval)
+  double interval = 0.0;  // or every this many seconds of simulated time
+  bool vtu = true;        // write points.pvd / nodes.pvd
   std::vector<ProbeSpec> probes;
-  long probe_every = 1;     // probes.csv row every this many steps
+  long probe_every = 1;  // probes.csv row every this many steps
 };
 
 struct Scene {
-  std::string file;   // the scene's path, for messages
-  std::string name;   // file stem, default output folder name
+  std::string file;  // the scene's path, for messages
+  std::string name;  // file stem, default output folder name
   GeometrySpec geometry;
   SoilSpec soil;
   WaterSpec water;
   std::array<double, 2> gravity{0.0, 0.0};  // [m/s^2]
   std::optional<BaseAccelerationSpec> base_acceleration;
-  double initial_pore_pressure = 0.0;       // p_w0 [Pa]
+  double initial_pore_pressure = 0.0;  // p_w0 [Pa]
   std::map<std::string, BoundarySpec> boundaries;
   std::vector<LoadSpec> loads;
   TimeSpec time;

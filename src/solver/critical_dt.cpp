@@ -37,8 +37,7 @@ void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<A
       gyy += x[kUy][a] * ny;
       div_w += x[kWx][a] * nx + x[kWy][a] * ny;
     }
-    const IsotropicTangent c =
-        tangent(m.material, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]});
+    const IsotropicTangent c = tangent(m.material, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]});
     const double Q = storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
     const double trace = gxx + gyy, exy = 0.5 * (gxy + gyx);
     const double fluid = Q * (trace + div_w);  // -delta p

@@ -20,8 +20,8 @@ double kinetic_energy(const Model& m) {
     const double vv = n.vx[a] * n.vx[a] + n.vy[a] * n.vy[a];
     const double vw = n.vx[a] * n.wvx[a] + n.vy[a] * n.wvy[a];
     const double ww = n.wvx[a] * n.wvx[a] + n.wvy[a] * n.wvy[a];
-    return 0.5 * (n.mass_mixture[a] * vv + 2.0 * n.mass_water[a] * vw +
-                  n.mass_water_over_n[a] * ww);
+    return 0.5 *
+           (n.mass_mixture[a] * vv + 2.0 * n.mass_water[a] * vw + n.mass_water_over_n[a] * ww);
   });
 }
 

@@ -23,8 +23,7 @@ DofArrays dof_arrays(Nodes& n) {
 
 }  // namespace
 
-void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, double t,
-             double dt) {
+void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, double t, double dt) {
   const DofArrays a = dof_arrays(nodes);
   const long nn = static_cast<long>(nodes.count);
   for (int d = 0; d < 4; ++d) {
@@ -118,7 +117,9 @@ void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& 
   }
 }
 
-void reconnect(Model& m) { compute_shape_table(m.points, m.nodes, m.search, m.lme, m.shape); }
+void reconnect(Model& m) {
+  compute_shape_table(m.points, m.nodes, m.search, m.lme, m.shape);
+}
 
 void lump_masses(Model& m) {
   Points& p = m.points;
@@ -196,7 +197,8 @@ void boundary_forces(Model& m, double t) {
   // -integral of p N n ds on a drained boundary (reference §6.4), fluid equation only.
   for (const PorePressureBoundary& bc : m.pore_pressure_boundaries) {
     for (const auto& [a, b] : bc.segments) {
-      const double dx = n.x[b] - n.x[a], dy = n.y[b] - n.y[a];  // outward normal x length: (dy, -dx)
+      const double dx = n.x[b] - n.x[a],
+                   dy = n.y[b] - n.y[a];  // outward normal x length: (dy, -dx)
       for (int node : {a, b}) {
         n.force[kWx][node] -= 0.5 * bc.pore_pressure * dy;
         n.force[kWy][node] += 0.5 * bc.pore_pressure * dx;
@@ -310,16 +312,43 @@ class PhaseTimer {
 bool explicit_step(Model& m, double dt, PhaseSeconds& sec) {
   const double t = m.time;
   bool finite = true;
-  { PhaseTimer _(sec, kPredict);       predict(m.nodes, m.prescribed_velocities, t, dt); }
-  { PhaseTimer _(sec, kMove);          move(m.nodes, m.points, m.shape); }
-  { PhaseTimer _(sec, kDeform);        deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w); }
-  { PhaseTimer _(sec, kPorePressure);  update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w,
-                                                            m.water_bulk_modulus, m.grain_bulk_modulus); }
-  { PhaseTimer _(sec, kReconnect);     reconnect(m); }
-  { PhaseTimer _(sec, kLumpMasses);    lump_masses(m); }
-  { PhaseTimer _(sec, kEffectiveStress); effective_stress(m); }
-  { PhaseTimer _(sec, kAccelerations); finite = accelerations(m, t + dt, dt); }
-  { PhaseTimer _(sec, kCorrect);       correct(m.nodes, dt); }
+  {
+    PhaseTimer _(sec, kPredict);
+    predict(m.nodes, m.prescribed_velocities, t, dt);
+  }
+  {
+    PhaseTimer _(sec, kMove);
+    move(m.nodes, m.points, m.shape);
+  }
+  {
+    PhaseTimer _(sec, kDeform);
+    deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w);
+  }
+  {
+    PhaseTimer _(sec, kPorePressure);
+    update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
+                         m.grain_bulk_modulus);
+  }
+  {
+    PhaseTimer _(sec, kReconnect);
+    reconnect(m);
+  }
+  {
+    PhaseTimer _(sec, kLumpMasses);
+    lump_masses(m);
+  }
+  {
+    PhaseTimer _(sec, kEffectiveStress);
+    effective_stress(m);
+  }
+  {
+    PhaseTimer _(sec, kAccelerations);
+    finite = accelerations(m, t + dt, dt);
+  }
+  {
+    PhaseTimer _(sec, kCorrect);
+    correct(m.nodes, dt);
+  }
   m.time = t + dt;
   ++m.step;
   return finite;

@@ -23,8 +23,8 @@ enum Phase : int {
   kPhaseCount
 };
 inline constexpr std::array<const char*, kPhaseCount> kPhaseNames = {
-    "predict", "move", "deform", "pore_pressure", "reconnect",
-    "lump_masses", "effective_stress", "accelerations", "correct"};
+    "predict",          "move",          "deform", "pore_pressure", "reconnect", "lump_masses",
+    "effective_stress", "accelerations", "correct"};
 
 using PhaseSeconds = std::array<double, kPhaseCount>;
 

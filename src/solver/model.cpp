@@ -50,8 +50,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   p.volume = p.volume0 = mesh.point_volume;
   p.porosity.assign(np, scene.soil.porosity);
   p.porosity0 = p.porosity;
-  p.density.assign(np, mixture_density(scene.soil.porosity, scene.water.density,
-                                       scene.soil.solid_density));
+  p.density.assign(
+      np, mixture_density(scene.soil.porosity, scene.water.density, scene.soil.solid_density));
   p.permeability.assign(np, scene.water.permeability);
   p.pore_pressure.assign(np, scene.initial_pore_pressure);
   p.pore_pressure0 = p.pore_pressure;
@@ -97,8 +97,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
     }
   }
   for (const LoadSpec& load : scene.loads) {
-    m.loads.push_back({mesh.boundaries.at(load.boundary).segments, load.traction,
-                       load.time_function});
+    m.loads.push_back(
+        {mesh.boundaries.at(load.boundary).segments, load.traction, load.time_function});
   }
 
   for (Array* a : {&m.delta_ln_J, &m.delta_div_w, &m.point_mass, &m.point_water_mass,

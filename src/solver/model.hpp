@@ -52,8 +52,8 @@ struct Model {
   std::vector<PorePressureBoundary> pore_pressure_boundaries;
 
   // Per-point quantities handed from one phase to the next.
-  Array delta_ln_J, delta_div_w;                  // phase 3 -> 4
-  Array point_mass, point_water_mass, point_water_mass_over_n, point_drag;  // phase 6
+  Array delta_ln_J, delta_div_w;                                                   // phase 3 -> 4
+  Array point_mass, point_water_mass, point_water_mass_over_n, point_drag;         // phase 6
   Array total_stress_xx_V, total_stress_yy_V, total_stress_xy_V, pore_pressure_V;  // phase 7
 
   // Drag force on the relative flow (x, y) of the current step, for the energy balance.

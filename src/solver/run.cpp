@@ -36,8 +36,8 @@ class Unstable : public std::runtime_error {
 struct Probe {
   std::string name, field;
   enum class Where { point, node, boundary } where = Where::point;
-  std::size_t index = 0;         // point or node
-  std::vector<int> nodes;        // boundary nodes for reactions
+  std::size_t index = 0;   // point or node
+  std::vector<int> nodes;  // boundary nodes for reactions
 };
 
 std::size_t nearest(const Array& x, const Array& y, double px, double py) {
@@ -164,17 +164,17 @@ class Frames {
       excess_[i] = p.pore_pressure[i] - p.pore_pressure0[i];
     }
     const double* z = zero_.data();
-    points_.write(m.time, np, p.x.data(), p.y.data(),
-                  {{"displacement", {dx_.data(), dy_.data(), z}},
-                   {"velocity", {vx_.data(), vy_.data(), z}},
-                   {"effective_stress",
-                    {p.sxx.data(), p.sxy.data(), z, p.sxy.data(), p.syy.data(), z, z, z,
-                     p.szz.data()}},
-                   {"pore_pressure", {p.pore_pressure.data()}},
-                   {"excess_pore_pressure", {excess_.data()}},
-                   {"J", {p.J.data()}},
-                   {"porosity", {p.porosity.data()}},
-                   {"volume", {p.volume.data()}}});
+    points_.write(
+        m.time, np, p.x.data(), p.y.data(),
+        {{"displacement", {dx_.data(), dy_.data(), z}},
+         {"velocity", {vx_.data(), vy_.data(), z}},
+         {"effective_stress",
+          {p.sxx.data(), p.sxy.data(), z, p.sxy.data(), p.syy.data(), z, z, z, p.szz.data()}},
+         {"pore_pressure", {p.pore_pressure.data()}},
+         {"excess_pore_pressure", {excess_.data()}},
+         {"J", {p.J.data()}},
+         {"porosity", {p.porosity.data()}},
+         {"volume", {p.volume.data()}}});
     nodes_.write(m.time, n.count, n.x.data(), n.y.data(),
                  {{"u", {n.ux.data(), n.uy.data(), z}},
                   {"w", {n.wx.data(), n.wy.data(), z}},
@@ -206,7 +206,8 @@ class Progress {
     last_ = now;
     const double elapsed = now - start_;
     const double eta = t > 0.0 ? elapsed * (end_ - t) / t : 0.0;
-    std::fprintf(stderr, "%sstep %ld  t = %.6g s (%.1f%%)  dt = %.3e s  elapsed %.1f s  ETA %.1f s%s",
+    std::fprintf(stderr,
+                 "%sstep %ld  t = %.6g s (%.1f%%)  dt = %.3e s  elapsed %.1f s  ETA %.1f s%s",
                  tty_ ? "\r" : "otmsoil: ", step, t, 100.0 * t / end_, dt, elapsed,
                  std::max(0.0, eta), tty_ ? "   " : "\n");
     std::fflush(stderr);
@@ -323,15 +324,16 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
         const EnergyBalance& e = energy.balance();
         if (!std::isfinite(e.kinetic) || !std::isfinite(e.stored)) unstable("non-finite energy");
         if (e.kinetic > scene.solver.energy_growth_limit * e.input + tiny_energy) {
-          unstable(format("kinetic energy %.6g J/m exceeds %g times the energy put in "
-                          "(%.6g J/m)",
-                          e.kinetic, scene.solver.energy_growth_limit, e.input));
+          unstable(
+              format("kinetic energy %.6g J/m exceeds %g times the energy put in "
+                     "(%.6g J/m)",
+                     e.kinetic, scene.solver.energy_growth_limit, e.input));
         }
       }
       if (options.observer) options.observer(m);
       if (m.step % scene.output.probe_every == 0) write_probes();
-      const bool last = m.time >= scene.time.end * (1.0 - 1e-12) ||
-                        (max_steps >= 0 && m.step >= max_steps);
+      const bool last =
+          m.time >= scene.time.end * (1.0 - 1e-12) || (max_steps >= 0 && m.step >= max_steps);
       bool frame_due = false;
       if (scene.output.every > 0) {
         frame_due = m.step % scene.output.every == 0;

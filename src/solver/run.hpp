@@ -13,9 +13,9 @@ namespace otm {
 
 // Exit codes of `otmsoil run` (documented in README.md).
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;     // I/O or internal error
-inline constexpr int kExitBadInput = 2;    // scene or command line rejected
-inline constexpr int kExitUnstable = 3;    // run stopped: unstable or numerical failure
+inline constexpr int kExitFailure = 1;   // I/O or internal error
+inline constexpr int kExitBadInput = 2;  // scene or command line rejected
+inline constexpr int kExitUnstable = 3;  // run stopped: unstable or numerical failure
 
 struct RunOptions {
   std::string output_dir;  // empty: output/<scene name>
@@ -27,7 +27,7 @@ struct RunOptions {
 
 struct RunResult {
   int exit_code = kExitOk;
-  std::string status;      // "completed", "unstable", "lme_failure"
+  std::string status;  // "completed", "unstable", "lme_failure"
   std::string message;
   long steps = 0;
   double time = 0.0;

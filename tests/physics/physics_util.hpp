@@ -52,17 +52,21 @@ inline std::string read_text(const std::string& path) {
 // A laterally confined column (walls u_x = w_x = 0, fixed impervious base, drained top) of the
 // footing soil of reference §4, loaded on top by a total traction.
 inline nlohmann::json column(double width, double height, double spacing, double permeability) {
-  return {
-      {"geometry", {{"type", "rectangle"}, {"width", width}, {"height", height},
-                    {"spacing", spacing}}},
-      {"soil", {{"model", "hencky"}, {"bulk_modulus", 8.333e6}, {"shear_modulus", 3.846e6},
-                {"solid_density", 2700}, {"porosity", 0.33}}},
-      {"water", {{"bulk_modulus", 5e7}, {"density", 1000}, {"permeability", permeability}}},
-      {"boundaries", {{"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
-                      {"right", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
-                      {"bottom", {{"u_y", "fixed"}, {"w_y", "fixed"}}}}},
-      {"time", {{"end", 1.0}, {"cfl", 0.8}}},
-      {"output", {{"vtu", false}}}};
+  return {{"geometry",
+           {{"type", "rectangle"}, {"width", width}, {"height", height}, {"spacing", spacing}}},
+          {"soil",
+           {{"model", "hencky"},
+            {"bulk_modulus", 8.333e6},
+            {"shear_modulus", 3.846e6},
+            {"solid_density", 2700},
+            {"porosity", 0.33}}},
+          {"water", {{"bulk_modulus", 5e7}, {"density", 1000}, {"permeability", permeability}}},
+          {"boundaries",
+           {{"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
+            {"right", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
+            {"bottom", {{"u_y", "fixed"}, {"w_y", "fixed"}}}}},
+          {"time", {{"end", 1.0}, {"cfl", 0.8}}},
+          {"output", {{"vtu", false}}}};
 }
 
 }  // namespace otm::test

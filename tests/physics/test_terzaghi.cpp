@@ -64,7 +64,8 @@ TEST(Terzaghi, CoarseColumnMatchesSeries) {
     double worst = 0.0;
     for (std::size_t p = 0; p < m.points.count; ++p) {
       const double zeta = (H - m.points.y0[p]) / H;
-      worst = std::max(worst, std::abs(m.points.pore_pressure[p] / p0 - terzaghi_pressure(zeta, T)));
+      worst =
+          std::max(worst, std::abs(m.points.pore_pressure[p] / p0 - terzaghi_pressure(zeta, T)));
     }
     double settlement = 0.0;  // mean top displacement
     int top = 0;
@@ -76,8 +77,18 @@ TEST(Terzaghi, CoarseColumnMatchesSeries) {
     degree_error[next] = std::abs((settlement - s0) / (s_inf - s0) - terzaghi_degree(T));
     ++next;
   };
-  const RunResult r = test::run_quiet(scene, test::temp_dir("terzaghi"), observer);
+  double base_reaction = 0.0;
+  auto sample = [&](const Model& m) {
+    observer(m);
+    base_reaction = 0.0;
+    for (std::size_t a = 0; a < m.nodes.count; ++a) {
+      if (m.nodes.y0[a] < 1e-9) base_reaction += m.nodes.reaction[kUy][a];
+    }
+  };
+  const RunResult r = test::run_quiet(scene, test::temp_dir("terzaghi"), sample);
   ASSERT_EQ(r.exit_code, 0) << r.message;
+  // Consolidated: the fixed base carries the whole load q times the column width.
+  EXPECT_NEAR(base_reaction, q * scene.geometry.width, 0.01 * q * scene.geometry.width);
   ASSERT_EQ(next, Tv.size());
   for (std::size_t i = 0; i < Tv.size(); ++i) {
     EXPECT_LE(pressure_error[i], 0.03) << "T_v = " << Tv[i];

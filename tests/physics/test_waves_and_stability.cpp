@@ -41,7 +41,8 @@ TEST(WaveSpeed, UndrainedPWaveFrontTravelsAtVc) {
     for (std::size_t k = 0; k < depths.size(); ++k) {
       const double p = m.points.pore_pressure[probe[k]];
       if (arrival[k] < 0 && p >= p_half) {
-        arrival[k] = previous_t + (p_half - previous_p[k]) / (p - previous_p[k]) * (m.time - previous_t);
+        arrival[k] =
+            previous_t + (p_half - previous_p[k]) / (p - previous_p[k]) * (m.time - previous_t);
       }
       previous_p[k] = p;
     }
@@ -107,25 +108,35 @@ TEST(Stability, SemiImplicitDragStableWhereExplicitDragIsNot) {
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalProbes) {
   json j = {
       {"geometry", {{"type", "rectangle"}, {"width", 2.0}, {"height", 1.0}, {"spacing", 0.1}}},
-      {"soil", {{"model", "neo_hookean_compaction"}, {"lame_lambda", 29e6},
-                {"shear_modulus", 7e6}, {"solid_density", 2700}, {"porosity", 0.42}}},
+      {"soil",
+       {{"model", "neo_hookean_compaction"},
+        {"lame_lambda", 29e6},
+        {"shear_modulus", 7e6},
+        {"solid_density", 2700},
+        {"porosity", 0.42}}},
       {"water", {{"bulk_modulus", 2.2e9}, {"permeability", 1e-3}}},
       {"gravity", {0, -9.81}},
-      {"boundaries", {{"bottom", {{"u_x", "fixed"}, {"u_y", "fixed"}, {"w_y", "fixed"}}},
-                      {"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}}}},
-      {"loads", {{{"boundary", "top"}, {"traction", {2e4, -1e5}},
-                  {"time_function", {{"type", "ramp"}, {"duration", 0.01}}}}}},
+      {"boundaries",
+       {{"bottom", {{"u_x", "fixed"}, {"u_y", "fixed"}, {"w_y", "fixed"}}},
+        {"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}}}},
+      {"loads",
+       {{{"boundary", "top"},
+         {"traction", {2e4, -1e5}},
+         {"time_function", {{"type", "ramp"}, {"duration", 0.01}}}}}},
       {"time", {{"end", 1.0}, {"cfl", 0.8}, {"max_steps", 300}}},
-      {"output", {{"vtu", false},
-                  {"probes", {{{"name", "p"}, {"field", "pore_pressure"}, {"point", {1.0, 0.5}}},
-                              {{"name", "top"}, {"field", "u"}, {"point", {2.0, 1.0}}},
-                              {{"name", "s"}, {"field", "effective_stress"}, {"point", {0.5, 0.2}}},
-                              {{"name", "base"}, {"field", "reaction"}, {"boundary", "bottom"}}}}}}};
+      {"output",
+       {{"vtu", false},
+        {"probes",
+         {{{"name", "p"}, {"field", "pore_pressure"}, {"point", {1.0, 0.5}}},
+          {{"name", "top"}, {"field", "u"}, {"point", {2.0, 1.0}}},
+          {{"name", "s"}, {"field", "effective_stress"}, {"point", {0.5, 0.2}}},
+          {{"name", "base"}, {"field", "reaction"}, {"boundary", "bottom"}}}}}}};
   const Scene scene = test::scene_from(j, "threads");
   const std::string one = test::temp_dir("threads1"), two = test::temp_dir("threads2");
   ASSERT_EQ(test::run_quiet(scene, one, {}, 1).exit_code, 0);
   ASSERT_EQ(test::run_quiet(scene, two, {}, 2).exit_code, 0);
-  const std::string a = test::read_text(one + "/probes.csv"), b = test::read_text(two + "/probes.csv");
+  const std::string a = test::read_text(one + "/probes.csv"),
+                    b = test::read_text(two + "/probes.csv");
   EXPECT_GT(a.size(), 1000u);
   EXPECT_EQ(a, b);
 }

@@ -34,7 +34,9 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-std::string good_scene() { return read_file(std::string(OTMSOIL_SOURCE_DIR) + "/input/terzaghi.json"); }
+std::string good_scene() {
+  return read_file(std::string(OTMSOIL_SOURCE_DIR) + "/input/terzaghi.json");
+}
 
 std::filesystem::path temp_dir() {
   const auto dir = std::filesystem::temp_directory_path() / "otmsoil_cli_test";
@@ -95,8 +97,8 @@ TEST(Cli, EveryBadValueNamesItsKey) {
   expect_rejected("permeability", edited("\"permeability\": 1e-4", "\"permeability\": 0"),
                   "water.permeability");
   expect_rejected("spacing", edited("\"spacing\": 0.025", "\"spacing\": -0.1"), "geometry.spacing");
-  expect_rejected("poisson",
-                  edited("\"bulk_modulus\": 8.333e6,", "\"poisson_ratio\": 0.6,"), "soil");
+  expect_rejected("poisson", edited("\"bulk_modulus\": 8.333e6,", "\"poisson_ratio\": 0.6,"),
+                  "soil");
   expect_rejected("probe_outside", edited("[0.05, 0.0]", "[5.0, 0.0]"), "output.probes.0.point");
   expect_rejected("boundary_name", edited("\"bottom\": { \"u_y\"", "\"botom\": { \"u_y\""),
                   "boundaries.botom");
@@ -108,7 +110,8 @@ TEST(Cli, FailedValidationDoesNotTouchExistingOutput) {
   const auto out = temp_dir() / "existing_output";
   std::filesystem::create_directories(out);
   std::ofstream(out / "summary.json") << "{\"status\": \"completed\"}\n";
-  const std::string bad = write_scene("bad_for_output", edited("\"porosity\": 0.33", "\"porosity\": 2"));
+  const std::string bad =
+      write_scene("bad_for_output", edited("\"porosity\": 0.33", "\"porosity\": 2"));
   const Outcome o = run("run " + bad + " --out " + out.string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_EQ(read_file((out / "summary.json").string()), "{\"status\": \"completed\"}\n");

@@ -100,8 +100,12 @@ TEST(Kinematics, AffineMapIsReproducedExactly) {
 
 TEST(Kinematics, LumpedMassEqualsPointMassAndSolidMassIsConstant) {
   Model m = block();
-  auto nodal_mass = [&] { return ordered_sum(m.nodes.count, [&](std::size_t a) { return m.nodes.mass_mixture[a]; }); };
-  auto point_mass = [&] { return ordered_sum(m.points.count, [&](std::size_t p) { return m.point_mass[p]; }); };
+  auto nodal_mass = [&] {
+    return ordered_sum(m.nodes.count, [&](std::size_t a) { return m.nodes.mass_mixture[a]; });
+  };
+  auto point_mass = [&] {
+    return ordered_sum(m.points.count, [&](std::size_t p) { return m.point_mass[p]; });
+  };
   auto solid_mass = [&] {
     return ordered_sum(m.points.count, [&](std::size_t p) {
       return (1.0 - m.points.porosity[p]) * m.solid_density * m.points.volume[p];
@@ -135,9 +139,12 @@ TEST(Kinematics, PrestressedBodyRotatesObjectively) {
   effective_stress(m);
   for (std::size_t p = 0; p < m.points.count; ++p) {
     const double scale = std::abs(sxx[p]) + std::abs(syy[p]) + std::abs(sxy[p]);
-    EXPECT_NEAR(m.points.sxx[p], c * c * sxx[p] - 2 * c * s * sxy[p] + s * s * syy[p], 1e-10 * scale);
-    EXPECT_NEAR(m.points.syy[p], s * s * sxx[p] + 2 * c * s * sxy[p] + c * c * syy[p], 1e-10 * scale);
-    EXPECT_NEAR(m.points.sxy[p], c * s * (sxx[p] - syy[p]) + (c * c - s * s) * sxy[p], 1e-10 * scale);
+    EXPECT_NEAR(m.points.sxx[p], c * c * sxx[p] - 2 * c * s * sxy[p] + s * s * syy[p],
+                1e-10 * scale);
+    EXPECT_NEAR(m.points.syy[p], s * s * sxx[p] + 2 * c * s * sxy[p] + c * c * syy[p],
+                1e-10 * scale);
+    EXPECT_NEAR(m.points.sxy[p], c * s * (sxx[p] - syy[p]) + (c * c - s * s) * sxy[p],
+                1e-10 * scale);
     EXPECT_NEAR(m.points.szz[p], szz[p], 1e-10 * scale);
   }
 }
@@ -150,7 +157,8 @@ TEST(Kinematics, FreeBodyInUniformMotionKeepsMomentumAndShape) {
   }
   ASSERT_TRUE(accelerations(m, 0.0, 1e-4));
   auto momentum = [&](const Array& v) {
-    return ordered_sum(m.nodes.count, [&](std::size_t a) { return m.nodes.mass_mixture[a] * v[a]; });
+    return ordered_sum(m.nodes.count,
+                       [&](std::size_t a) { return m.nodes.mass_mixture[a] * v[a]; });
   };
   const double px = momentum(m.nodes.vx), py = momentum(m.nodes.vy);
   PhaseSeconds seconds{};

@@ -50,7 +50,7 @@ namespace {
 // (the per-node solve of §6.4 with the solid fixed). Returns |wdot_N| / |wdot_0|.
 double drag_sdof(double drag_gamma, double alpha_dt, int steps) {
   const double m = 1.0, c = alpha_dt, dt = 1.0;  // alpha = c/m
-  double v = 1.0, a = -c * v / m;  // consistent initial acceleration
+  double v = 1.0, a = -c * v / m;                // consistent initial acceleration
   for (int i = 0; i < steps; ++i) {
     const double v_pred = v + 0.5 * dt * a;
     a = -c * v_pred / (m + drag_gamma * dt * c);

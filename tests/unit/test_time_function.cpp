@@ -29,7 +29,7 @@ TEST(TimeFunction, RampAndHarmonic) {
   s.type = TimeFunction::Type::harmonic;
   s.frequency = 2.0;
   EXPECT_NEAR(s(0.125), 1.0, 1e-14);  // sin(pi/2)
-  s.ramp_periods = 2.0;                // envelope reaches 1 after 1 s
+  s.ramp_periods = 2.0;               // envelope reaches 1 after 1 s
   EXPECT_NEAR(s(0.125), 0.5 * (1 - std::cos(M_PI * 0.125)), 1e-14);
   EXPECT_NEAR(s(1.125), 1.0, 1e-14);
 }

@@ -8,12 +8,12 @@
 namespace otm {
 
 struct NeoHookeanCompaction {
-  double lambda = 0.0;    // Lame's first parameter [Pa]
-  double G = 0.0;         // shear modulus [Pa]
-  double porosity0 = 0.0; // initial porosity n0 [-]
+  double lambda = 0.0;     // Lame's first parameter [Pa]
+  double G = 0.0;          // shear modulus [Pa]
+  double porosity0 = 0.0;  // initial porosity n0 [-]
 
-  double volumetric_stress(double J) const;        // f(J)
-  double volumetric_stiffness(double J) const;     // J f'(J)
+  double volumetric_stress(double J) const;     // f(J)
+  double volumetric_stiffness(double J) const;  // J f'(J)
   SymTensor kirchhoff_stress(const Tensor2& F) const;
   double stored_energy(const Tensor2& F) const;
   IsotropicTangent tangent(const Tensor2& F) const;
