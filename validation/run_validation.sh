@@ -35,13 +35,24 @@ row "Terzaghi" "max abs(p - p_ref)/p0 at T_v = 0.05" "$err" 0.05 $((t1 - t0))
 err=$($py -c "import json,sys; print('%.4f' % json.loads(sys.argv[1])['degree_error'])" "$json")
 row "Terzaghi" "max abs(U - U_ref)" "$err" 0.02 $((t1 - t0))
 
+# Undrained P-wave front speed (reference §2.5).
+t0=$(date +%s)
+"$otmsoil" run "$root/input/wave_column.json" --out "$results/wave_column"
+t1=$(date +%s)
+json=$($py "$here/wave_speed.py" "$results/wave_column" "$root/input/wave_column.json" \
+  "$here/wave_speed.png")
+echo "$json"
+err=$($py -c "import json,sys; print('%.4f' % json.loads(sys.argv[1])['relative_error'])" "$json")
+row "Undrained P-wave" "abs(front speed / V_c - 1)" "$err" 0.02 $((t1 - t0))
+
 total=$(( $(date +%s) - start ))
 {
   echo "# Validation results"
   echo
   echo "Written by \`make validate\` on $(date -u +%Y-%m-%d) ($(nproc) cores, load average"
   echo "$(cut -d' ' -f1-3 /proc/loadavg) at the end); total run time ${total} s."
-  echo "Plots: [terzaghi_isochrones.png](terzaghi_isochrones.png)."
+  echo "Plots: [terzaghi_isochrones.png](terzaghi_isochrones.png),"
+  echo "[wave_speed.png](wave_speed.png)."
   echo
   echo "| case | quantity | error | tolerance | result | run time [s] |"
   echo "|---|---|---|---|---|---|"

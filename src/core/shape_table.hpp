@@ -25,4 +25,26 @@ struct ShapeTable {
   void build_transpose(std::size_t node_count);
 };
 
+// Gradient of a nodal vector field u and divergence of a nodal vector field w at point p:
+// grad u = sum u_a (x) grad N_a, div w = sum w_a . grad N_a.
+struct PointGradient {
+  double xx = 0.0, xy = 0.0, yx = 0.0, yy = 0.0;  // d u_i / d x_j
+  double div_w = 0.0;
+};
+
+inline PointGradient point_gradient(const ShapeTable& s, std::size_t p, const double* ux,
+                                    const double* uy, const double* wx, const double* wy) {
+  PointGradient g;
+  for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
+    const int a = s.node[e];
+    const double nx = s.dNdx[e], ny = s.dNdy[e];
+    g.xx += ux[a] * nx;
+    g.xy += ux[a] * ny;
+    g.yx += uy[a] * nx;
+    g.yy += uy[a] * ny;
+    g.div_w += wx[a] * nx + wy[a] * ny;
+  }
+  return g;
+}
+
 }  // namespace otm

@@ -27,23 +27,15 @@ void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<A
   const long np = static_cast<long>(p.count), nn = static_cast<long>(m.nodes.count);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < np; ++i) {
-    double gxx = 0.0, gxy = 0.0, gyx = 0.0, gyy = 0.0, div_w = 0.0;
-    for (int e = s.offset[i]; e < s.offset[i + 1]; ++e) {
-      const int a = s.node[e];
-      const double nx = s.dNdx[e], ny = s.dNdy[e];
-      gxx += x[kUx][a] * nx;
-      gxy += x[kUx][a] * ny;
-      gyx += x[kUy][a] * nx;
-      gyy += x[kUy][a] * ny;
-      div_w += x[kWx][a] * nx + x[kWy][a] * ny;
-    }
+    const PointGradient g =
+        point_gradient(s, i, x[kUx].data(), x[kUy].data(), x[kWx].data(), x[kWy].data());
     const IsotropicTangent c = tangent(m.material, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]});
     const double Q = storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
-    const double trace = gxx + gyy, exy = 0.5 * (gxy + gyx);
-    const double fluid = Q * (trace + div_w);  // -delta p
+    const double trace = g.xx + g.yy, exy = 0.5 * (g.xy + g.yx);
+    const double fluid = Q * (trace + g.div_w);  // -delta p
     const double V = p.volume[i];
-    sxx[i] = V * (c.lambda * trace + 2.0 * c.mu * gxx + fluid);
-    syy[i] = V * (c.lambda * trace + 2.0 * c.mu * gyy + fluid);
+    sxx[i] = V * (c.lambda * trace + 2.0 * c.mu * g.xx + fluid);
+    syy[i] = V * (c.lambda * trace + 2.0 * c.mu * g.yy + fluid);
     sxy[i] = V * 2.0 * c.mu * exy;
     sp[i] = V * fluid;
   }
@@ -98,17 +90,20 @@ double CriticalTimeStep::estimate(const Model& m, int iterations) {
     });
   };
 
+  const long count = static_cast<long>(nn);
   double omega2 = 0.0;
   for (int it = 0; it < iterations; ++it) {
-    for (int d = 0; d < 4; ++d) {
-      for (std::size_t a = 0; a < nn; ++a) {
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < count; ++a) {
+      for (int d = 0; d < 4; ++d) {
         if (!is_free(n, d, a)) vector_[d][a] = 0.0;
       }
     }
     const double norm = std::sqrt(mass_product(vector_));
     if (!(norm > 0.0)) break;
-    for (auto& v : vector_) {
-      for (double& value : v) value /= norm;
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < count; ++a) {
+      for (int d = 0; d < 4; ++d) vector_[d][a] /= norm;
     }
     apply_stiffness(m, vector_, y, sxx, syy, sxy, sp);
     // Rayleigh quotient x.K.x / x.M.x (x is M-normalised).
@@ -120,7 +115,8 @@ double CriticalTimeStep::estimate(const Model& m, int iterations) {
       return sum;
     });
     // x <- M^-1 K x, per node and direction.
-    for (std::size_t a = 0; a < nn; ++a) {
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < count; ++a) {
       for (int dir = 0; dir < 2; ++dir) {
         const bool fu = is_free(n, dir, a), fw = is_free(n, dir + 2, a);
         const double mass = n.mass_mixture[a], mw = n.mass_water[a], mn = n.mass_water_over_n[a];

@@ -74,18 +74,10 @@ void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& 
   const long np = static_cast<long>(points.count);
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
-    double gxx = 0.0, gxy = 0.0, gyx = 0.0, gyy = 0.0, div_w = 0.0;
-    for (int e = shape.offset[p]; e < shape.offset[p + 1]; ++e) {
-      const int a = shape.node[e];
-      const double nx = shape.dNdx[e], ny = shape.dNdy[e];
-      gxx += nodes.dux[a] * nx;
-      gxy += nodes.dux[a] * ny;
-      gyx += nodes.duy[a] * nx;
-      gyy += nodes.duy[a] * ny;
-      div_w += nodes.dwx[a] * nx + nodes.dwy[a] * ny;
-    }
+    const PointGradient g = point_gradient(shape, p, nodes.dux.data(), nodes.duy.data(),
+                                           nodes.dwx.data(), nodes.dwy.data());
     // Delta F = I + grad(du) (seed step 3; reference §6.2), F <- Delta F F.
-    const double fxx = 1.0 + gxx, fxy = gxy, fyx = gyx, fyy = 1.0 + gyy;
+    const double fxx = 1.0 + g.xx, fxy = g.xy, fyx = g.yx, fyy = 1.0 + g.yy;
     const double Fxx = fxx * points.Fxx[p] + fxy * points.Fyx[p];
     const double Fxy = fxx * points.Fxy[p] + fxy * points.Fyy[p];
     const double Fyx = fyx * points.Fxx[p] + fyy * points.Fyx[p];
@@ -96,7 +88,7 @@ void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& 
     points.Fyy[p] = Fyy;
     const double J = Fxx * Fyy - Fxy * Fyx;
     delta_ln_J[p] = std::log(J / points.J[p]);
-    delta_div_w[p] = div_w;
+    delta_div_w[p] = g.div_w;
     points.J[p] = J;
     points.volume[p] = J * points.volume0[p];
   }

@@ -13,13 +13,9 @@ using namespace otm;
 using nlohmann::json;
 
 TEST(WaveSpeed, UndrainedPWaveFrontTravelsAtVc) {
-  // Low permeability: drag-dominated, the front moves at V_c = sqrt((D + Q) / rho).
-  json j = test::column(0.1, 12.0, 0.05, 1e-6);
-  j["loads"] = {{{"boundary", "top"},
-                 {"traction", {0, -1e4}},
-                 {"time_function", {{"type", "half_cosine"}, {"duration", 2e-3}}}}};
-  j["time"] = {{"end", 0.045}, {"cfl", 0.8}};
-  const Scene scene = test::scene_from(j, "wave");
+  // input/wave_column.json: low permeability, drag-dominated, so the front moves at
+  // V_c = sqrt((D + Q) / rho).
+  const Scene scene = load_scene(test::source_path("input/wave_column.json"), {"output.vtu=false"});
   const Derived d = derive(scene);
   const double H = 12.0, p_half = 0.5 * 1e4 * d.storage_modulus / d.undrained_modulus;
   const std::vector<double> depths = {3.0, 9.0};
@@ -56,6 +52,58 @@ TEST(WaveSpeed, UndrainedPWaveFrontTravelsAtVc) {
   std::printf("front speed %.2f m/s, V_c = %.2f m/s, ratio %.4f\n", speed, d.undrained_wave_speed,
               speed / d.undrained_wave_speed);
   EXPECT_NEAR(speed / d.undrained_wave_speed, 1.0, 0.02);
+}
+
+TEST(WaveSpeed, DragFreeFastBiotWaveFront) {
+  // k = 1e3 m/s: no drag to speak of (alpha = 4e-3 1/s), so the fast front travels at the
+  // drag-free fast Biot speed of the eigenproblem A v = c^2 M v (reference §2.5: 301.6 m/s for
+  // this material), above V_c = 277.7 m/s. Timed on the solid velocity at 3 m and 9 m depth,
+  // as the crossing of half the plateau behind the fast front (before the slow wave arrives).
+  const Scene scene = load_scene(test::source_path("input/wave_column.json"),
+                                 {"output.vtu=false", "water.permeability=1e3"});
+  const Derived d = derive(scene);
+  const double H = 12.0;
+  struct Probe {
+    double depth, plateau_time;
+    std::size_t node = 0;
+    std::vector<double> t, v;
+  };
+  std::vector<Probe> probes = {{3.0, 0.028}, {9.0, 0.040}};
+  bool first = true;
+  auto observer = [&](const Model& m) {
+    if (first) {
+      for (Probe& p : probes) {
+        double best = 1e30;
+        for (std::size_t a = 0; a < m.nodes.count; ++a) {
+          const double dist = std::hypot(m.nodes.y0[a] - (H - p.depth), m.nodes.x0[a] - 0.05);
+          if (dist < best) best = dist, p.node = a;
+        }
+      }
+      first = false;
+    }
+    for (Probe& p : probes) {
+      p.t.push_back(m.time);
+      p.v.push_back(-m.nodes.vy[p.node]);
+    }
+  };
+  const RunResult r = test::run_quiet(scene, test::temp_dir("fast_wave"), observer);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  std::vector<double> arrival;
+  for (const Probe& p : probes) {
+    std::size_t k = 0;
+    while (k + 1 < p.t.size() && p.t[k] < p.plateau_time) ++k;
+    const double half = 0.5 * p.v[k];
+    ASSERT_GT(half, 0.0);
+    std::size_t j = 1;
+    while (j < p.v.size() && p.v[j] < half) ++j;
+    ASSERT_LT(j, p.v.size());
+    arrival.push_back(p.t[j - 1] +
+                      (half - p.v[j - 1]) / (p.v[j] - p.v[j - 1]) * (p.t[j] - p.t[j - 1]));
+  }
+  const double speed = (probes[1].depth - probes[0].depth) / (arrival[1] - arrival[0]);
+  std::printf("fast front speed %.2f m/s, Biot fast %.2f m/s, ratio %.4f (V_c = %.2f)\n", speed,
+              d.biot_fast_speed, speed / d.biot_fast_speed, d.undrained_wave_speed);
+  EXPECT_NEAR(speed / d.biot_fast_speed, 1.0, 0.03);
 }
 
 namespace {
