@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "physics/mixture.hpp"
@@ -153,7 +154,7 @@ TEST(Stability, SemiImplicitDragStableWhereExplicitDragIsNot) {
   EXPECT_EQ(bad.exit_code, kExitUnstable);
 }
 
-TEST(Determinism, OneAndTwoThreadsGiveIdenticalProbes) {
+TEST(Determinism, OneAndTwoThreadsAndBothSearchesGiveIdenticalProbes) {
   json j = {
       {"geometry", {{"type", "rectangle"}, {"width", 2.0}, {"height", 1.0}, {"spacing", 0.1}}},
       {"soil",
@@ -187,6 +188,11 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalProbes) {
                     b = test::read_text(two + "/probes.csv");
   EXPECT_GT(a.size(), 1000u);
   EXPECT_EQ(a, b);
+  // The kd-tree finds the same neighbours in the same order: the same bits again.
+  j["lme"] = {{"search", "kd_tree"}};
+  const std::string kd = test::temp_dir("threads_kd_tree");
+  ASSERT_EQ(test::run_quiet(test::scene_from(j, "threads"), kd, {}, 2).exit_code, 0);
+  EXPECT_EQ(test::read_text(kd + "/probes.csv"), a);
 }
 
 TEST(Energy, ElasticRunClosesWithinOnePercentOver10000Steps) {
@@ -206,4 +212,36 @@ TEST(Energy, ElasticRunClosesWithinOnePercentOver10000Steps) {
   EXPECT_GT(e["external_work"].get<double>(), 0.0);
   EXPECT_GT(e["kinetic"].get<double>(), 0.1 * e["external_work"].get<double>());  // still vibrating
   EXPECT_LT(e["balance_error"].get<double>(), 0.01);
+}
+
+TEST(Boundaries, PrescribedVelocityOedometerReactions) {
+  // Slow drained oedometric compression of a 1 m column by a prescribed top velocity
+  // (1 mm/s after a 0.05 s half-cosine start): the top follows the velocity exactly, and the
+  // support forces on top and base equal D * strain * width (drained, no inertia to speak of:
+  // c_v = 126 m^2/s drains the column in 8 ms; excess pressure ~ rho_w g v H / 2k = 50 Pa).
+  json j = test::column(0.2, 1.0, 0.1, 0.1);
+  j["boundaries"]["top"] = {
+      {"u_y",
+       {{"velocity", -1e-3}, {"time_function", {{"type", "half_cosine"}, {"duration", 0.05}}}}}};
+  j["time"] = {{"end", 0.5}, {"cfl", 0.8}};
+  j["output"]["probes"] = {{{"name", "top"}, {"field", "reaction"}, {"boundary", "top"}},
+                           {{"name", "base"}, {"field", "reaction"}, {"boundary", "bottom"}},
+                           {{"name", "u_top"}, {"field", "u"}, {"point", {0.1, 1.0}}}};
+  const Scene scene = test::scene_from(j, "oedometer");
+  const std::string dir = test::temp_dir("oedometer");
+  const RunResult r = test::run_quiet(scene, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  const std::string csv = test::read_text(dir + "/probes.csv");
+  const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  std::vector<double> v;
+  std::stringstream row(last);
+  for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 7u);  // time, top_x, top_y, base_x, base_y, u_top_x, u_top_y
+  const double settlement = 1e-3 * (v[0] - 0.025);  // integral of the prescribed velocity
+  EXPECT_NEAR(-v[6], settlement, 1e-9);
+  const Derived d = derive(scene);
+  const double force = d.constrained_modulus * settlement / 1.0 * 0.2;
+  std::printf("oedometer: top reaction %.2f, base %.2f, D eps w = %.2f N/m\n", v[2], v[4], force);
+  EXPECT_NEAR(-v[2], force, 0.02 * force);
+  EXPECT_NEAR(v[4], force, 0.02 * force);
 }
