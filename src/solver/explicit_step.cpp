@@ -189,8 +189,8 @@ void boundary_forces(Model& m, double t) {
   // -integral of p N n ds on a drained boundary (reference §6.4), fluid equation only.
   for (const PorePressureBoundary& bc : m.pore_pressure_boundaries) {
     for (const auto& [a, b] : bc.segments) {
-      const double dx = n.x[b] - n.x[a],
-                   dy = n.y[b] - n.y[a];  // outward normal x length: (dy, -dx)
+      // The outward normal times the segment length is (dy, -dx).
+      const double dx = n.x[b] - n.x[a], dy = n.y[b] - n.y[a];
       for (int node : {a, b}) {
         n.force[kWx][node] -= 0.5 * bc.pore_pressure * dy;
         n.force[kWy][node] += 0.5 * bc.pore_pressure * dx;
@@ -246,28 +246,28 @@ bool accelerations(Model& m, double t, double dt) {
       Array& acc_w = dir == 0 ? n.wax : n.way;
       const double wdot_pred = dir == 0 ? n.wvx[a] : n.wvy[a];
       const double fu = n.force[du][a], fw = n.force[dw][a] - c * wdot_pred;
-      const bool u_fixed = n.constraint[du][a] == Constraint::prescribed;
-      const bool w_fixed = n.constraint[dw][a] == Constraint::prescribed;
+      const bool u_prescribed = n.constraint[du][a] == Constraint::prescribed;
+      const bool w_prescribed = n.constraint[dw][a] == Constraint::prescribed;
       const double mww = mn + gamma_drag * dt * c;
-      double au = acc_u[a], aw = acc_w[a];  // prescribed values where fixed
+      double au = acc_u[a], aw = acc_w[a];  // the prescribed values where prescribed
       if (mass <= 0.0) {
-        au = u_fixed ? au : 0.0;
-        aw = w_fixed ? aw : 0.0;
-      } else if (!u_fixed && !w_fixed) {
+        au = u_prescribed ? au : 0.0;
+        aw = w_prescribed ? aw : 0.0;
+      } else if (!u_prescribed && !w_prescribed) {
         const double det = mass * mww - mw * mw;
         au = (mww * fu - mw * fw) / det;
         aw = (mass * fw - mw * fu) / det;
-      } else if (!u_fixed) {
+      } else if (!u_prescribed) {
         au = (fu - mw * aw) / mass;
-      } else if (!w_fixed) {
+      } else if (!w_prescribed) {
         aw = (fw - mw * au) / mww;
       }
       acc_u[a] = au;
       acc_w[a] = aw;
-      const double drag_velocity = w_fixed ? wdot_pred : wdot_pred + gamma_drag * dt * aw;
+      const double drag_velocity = w_prescribed ? wdot_pred : wdot_pred + gamma_drag * dt * aw;
       m.drag_force[dir][a] = c * drag_velocity;
-      n.reaction[du][a] = u_fixed ? mass * au + mw * aw - fu : 0.0;
-      n.reaction[dw][a] = w_fixed ? mw * au + mn * aw + c * wdot_pred - n.force[dw][a] : 0.0;
+      n.reaction[du][a] = u_prescribed ? mass * au + mw * aw - fu : 0.0;
+      n.reaction[dw][a] = w_prescribed ? mw * au + mn * aw + c * wdot_pred - n.force[dw][a] : 0.0;
       if (!std::isfinite(au) || !std::isfinite(aw)) non_finite |= 1;
     }
   }
@@ -287,60 +287,26 @@ void correct(Nodes& nodes, double dt) {
   }
 }
 
-namespace {
-class PhaseTimer {
- public:
-  PhaseTimer(PhaseSeconds& seconds, Phase phase)
-      : seconds_(seconds), phase_(phase), start_(omp_get_wtime()) {}
-  ~PhaseTimer() { seconds_[phase_] += omp_get_wtime() - start_; }
-
- private:
-  PhaseSeconds& seconds_;
-  Phase phase_;
-  double start_;
-};
-}  // namespace
-
-bool explicit_step(Model& m, double dt, PhaseSeconds& sec) {
+bool explicit_step(Model& m, double dt, PhaseSeconds& seconds) {
   const double t = m.time;
+  auto timed = [&seconds](Phase phase, auto&& run) {
+    const double start = omp_get_wtime();
+    run();
+    seconds[phase] += omp_get_wtime() - start;
+  };
   bool finite = true;
-  {
-    PhaseTimer _(sec, kPredict);
-    predict(m.nodes, m.prescribed_velocities, t, dt);
-  }
-  {
-    PhaseTimer _(sec, kMove);
-    move(m.nodes, m.points, m.shape);
-  }
-  {
-    PhaseTimer _(sec, kDeform);
-    deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w);
-  }
-  {
-    PhaseTimer _(sec, kPorePressure);
+  timed(kPredict, [&] { predict(m.nodes, m.prescribed_velocities, t, dt); });
+  timed(kMove, [&] { move(m.nodes, m.points, m.shape); });
+  timed(kDeform, [&] { deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w); });
+  timed(kPorePressure, [&] {
     update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
                          m.grain_bulk_modulus);
-  }
-  {
-    PhaseTimer _(sec, kReconnect);
-    reconnect(m);
-  }
-  {
-    PhaseTimer _(sec, kLumpMasses);
-    lump_masses(m);
-  }
-  {
-    PhaseTimer _(sec, kEffectiveStress);
-    effective_stress(m);
-  }
-  {
-    PhaseTimer _(sec, kAccelerations);
-    finite = accelerations(m, t + dt, dt);
-  }
-  {
-    PhaseTimer _(sec, kCorrect);
-    correct(m.nodes, dt);
-  }
+  });
+  timed(kReconnect, [&] { reconnect(m); });
+  timed(kLumpMasses, [&] { lump_masses(m); });
+  timed(kEffectiveStress, [&] { effective_stress(m); });
+  timed(kAccelerations, [&] { finite = accelerations(m, t + dt, dt); });
+  timed(kCorrect, [&] { correct(m.nodes, dt); });
   m.time = t + dt;
   ++m.step;
   return finite;

@@ -69,7 +69,7 @@ TEST(WaveSpeed, DragFreeFastBiotWaveFront) {
     std::size_t node = 0;
     std::vector<double> t, v;
   };
-  std::vector<Probe> probes = {{3.0, 0.028}, {9.0, 0.040}};
+  std::vector<Probe> probes = {{3.0, 0.028, 0, {}, {}}, {9.0, 0.040, 0, {}, {}}};
   bool first = true;
   auto observer = [&](const Model& m) {
     if (first) {
