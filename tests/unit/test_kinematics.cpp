@@ -6,6 +6,7 @@
 
 #include "core/reduce.hpp"
 #include "scene/geometry.hpp"
+#include "solver/critical_dt.hpp"
 #include "solver/explicit_step.hpp"
 
 using namespace otm;
@@ -155,14 +156,15 @@ TEST(Kinematics, FreeBodyInUniformMotionKeepsMomentumAndShape) {
     m.nodes.vx[a] = 2.0;
     m.nodes.vy[a] = -1.0;
   }
-  ASSERT_TRUE(accelerations(m, 0.0, 1e-4));
+  const double dt = 0.5 * CriticalTimeStep().estimate(m, 30);
+  ASSERT_TRUE(accelerations(m, 0.0, dt));
   auto momentum = [&](const Array& v) {
     return ordered_sum(m.nodes.count,
                        [&](std::size_t a) { return m.nodes.mass_mixture[a] * v[a]; });
   };
   const double px = momentum(m.nodes.vx), py = momentum(m.nodes.vy);
   PhaseSeconds seconds{};
-  for (int i = 0; i < 50; ++i) ASSERT_TRUE(explicit_step(m, 1e-4, seconds));
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(explicit_step(m, dt, seconds));
   EXPECT_NEAR(momentum(m.nodes.vx), px, 1e-10 * std::abs(px));
   EXPECT_NEAR(momentum(m.nodes.vy), py, 1e-10 * std::abs(py));
   EXPECT_LE(max_abs_diff(m.points.J, 1.0), 1e-12);

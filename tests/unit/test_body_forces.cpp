@@ -1,0 +1,82 @@
+// Body forces in both momentum equations: a free saturated body falls with g and follows a
+// base acceleration a(t) as -a(t), with no relative flow (w stays 0), only if gravity enters
+// the mixture equation as rho g and the fluid equation as rho_w g (seed slide "Biot's
+// equations"), and the base shaking as -rho a and -rho_w a (reference §5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene/geometry.hpp"
+#include "solver/critical_dt.hpp"
+#include "solver/explicit_step.hpp"
+
+using namespace otm;
+
+namespace {
+
+Model free_block(const std::array<double, 2>& gravity,
+                 std::optional<BaseAccelerationSpec> base = std::nullopt) {
+  Scene s;
+  s.file = "free_block.json";
+  s.geometry.width = 1.0;
+  s.geometry.height = 0.5;
+  s.geometry.spacing = 0.1;
+  s.soil.lame_lambda = 10e6;
+  s.soil.shear_modulus = 4e6;
+  s.soil.solid_density = 2700.0;
+  s.soil.porosity = 0.3;
+  s.water.bulk_modulus = 2.2e9;
+  s.water.permeability = 1e-4;
+  s.gravity = gravity;
+  s.base_acceleration = base;
+  Model m = build_model(s, discretise(s.geometry, s.file));
+  initialise(m);
+  return m;
+}
+
+double stable_dt(const Model& m) {
+  return 0.5 * CriticalTimeStep().estimate(m, 30);
+}
+
+}  // namespace
+
+TEST(BodyForces, FreeBodyFallsWithGravityWithoutRelativeFlow) {
+  Model m = free_block({0.0, -9.81});
+  const double dt = stable_dt(m);
+  ASSERT_TRUE(accelerations(m, 0.0, dt));
+  PhaseSeconds seconds{};
+  const int steps = 300;
+  for (int i = 0; i < steps; ++i) ASSERT_TRUE(explicit_step(m, dt, seconds));
+  const double t = steps * dt;
+  for (std::size_t a = 0; a < m.nodes.count; ++a) {
+    EXPECT_NEAR(m.nodes.ay[a], -9.81, 1e-9);
+    EXPECT_NEAR(m.nodes.vy[a], -9.81 * t, 1e-9);
+    EXPECT_NEAR(m.nodes.uy[a], -0.5 * 9.81 * t * t, 1e-10);
+    EXPECT_NEAR(m.nodes.ax[a], 0.0, 1e-9);
+    EXPECT_NEAR(m.nodes.way[a], 0.0, 1e-9);
+    EXPECT_NEAR(m.nodes.wy[a], 0.0, 1e-12);
+  }
+  for (std::size_t p = 0; p < m.points.count; ++p) {
+    EXPECT_NEAR(m.points.J[p], 1.0, 1e-12);
+    EXPECT_NEAR(m.points.pore_pressure[p], 0.0, 1e-3);
+  }
+}
+
+TEST(BodyForces, FreeBodyFollowsTheBaseAccelerationInTheBaseFrame) {
+  BaseAccelerationSpec base;
+  base.amplitude = 4.905;  // g / 2
+  base.time_function.type = TimeFunction::Type::harmonic;
+  base.time_function.frequency = 5.0;
+  Model m = free_block({0.0, 0.0}, base);
+  const double dt = stable_dt(m);
+  ASSERT_TRUE(accelerations(m, 0.0, dt));
+  PhaseSeconds seconds{};
+  for (int i = 0; i < 300; ++i) ASSERT_TRUE(explicit_step(m, dt, seconds));
+  const double a_expected = -4.905 * std::sin(2.0 * M_PI * 5.0 * m.time);
+  for (std::size_t a = 0; a < m.nodes.count; ++a) {
+    EXPECT_NEAR(m.nodes.ax[a], a_expected, 1e-9);
+    EXPECT_NEAR(m.nodes.ay[a], 0.0, 1e-9);
+    EXPECT_NEAR(m.nodes.wax[a], 0.0, 1e-9);
+    EXPECT_NEAR(m.nodes.wx[a], 0.0, 1e-12);
+  }
+}
