@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include "../tests/support/block_scene.hpp"
 #include "scene/geometry.hpp"
 #include "solver/critical_dt.hpp"
 #include "solver/explicit_step.hpp"
@@ -13,18 +14,10 @@ using namespace otm;
 namespace {
 
 Model block_model() {
-  Scene s;
-  s.file = "bench.json";
-  s.geometry.type = GeometrySpec::Type::rectangle;
-  s.geometry.width = 10.0;
-  s.geometry.height = 10.0;
-  s.geometry.spacing = 0.1;  // 100 x 100 cells, 2 points per cell
+  Scene s = test::saturated_block(10.0, 10.0, 0.1);  // 100 x 100 cells, 2 points per cell
   s.soil.lame_lambda = 29e6;
   s.soil.shear_modulus = 7e6;
-  s.soil.solid_density = 2700;
   s.soil.porosity = 0.42;
-  s.water.bulk_modulus = 2.2e9;
-  s.water.permeability = 1e-4;
   s.gravity = {0.0, -9.81};
   s.lme.gamma = 1.8;
   s.lme.tolerance = 1e-6;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/scratch_directory.hpp"
 #include "scene/scene.hpp"
 #include "solver/run.hpp"
 
@@ -16,9 +17,9 @@ inline std::string source_path(const std::string& relative) {
   return std::string(OTMSOIL_SOURCE_DIR) + "/" + relative;
 }
 
+// A fresh directory for one run of the current test.
 inline std::string temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("otmsoil_test_" + name);
-  std::filesystem::remove_all(dir);
+  const auto dir = scratch_directory() / name;
   std::filesystem::create_directories(dir);
   return dir.string();
 }

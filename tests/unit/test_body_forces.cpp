@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "../support/block_scene.hpp"
 #include "scene/geometry.hpp"
 #include "solver/critical_dt.hpp"
 #include "solver/explicit_step.hpp"
@@ -16,17 +17,7 @@ namespace {
 
 Model free_block(const std::array<double, 2>& gravity,
                  std::optional<BaseAccelerationSpec> base = std::nullopt) {
-  Scene s;
-  s.file = "free_block.json";
-  s.geometry.width = 1.0;
-  s.geometry.height = 0.5;
-  s.geometry.spacing = 0.1;
-  s.soil.lame_lambda = 10e6;
-  s.soil.shear_modulus = 4e6;
-  s.soil.solid_density = 2700.0;
-  s.soil.porosity = 0.3;
-  s.water.bulk_modulus = 2.2e9;
-  s.water.permeability = 1e-4;
+  Scene s = test::saturated_block(1.0, 0.5, 0.1);
   s.gravity = gravity;
   s.base_acceleration = base;
   Model m = build_model(s, discretise(s.geometry, s.file));

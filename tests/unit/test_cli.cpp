@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "../support/scratch_directory.hpp"
+
 namespace {
 
 struct Outcome {
@@ -39,9 +41,7 @@ std::string good_scene() {
 }
 
 std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / "otmsoil_cli_test";
-  std::filesystem::create_directories(dir);
-  return dir;
+  return otm::test::scratch_directory();
 }
 
 std::string write_scene(const std::string& name, const std::string& text) {

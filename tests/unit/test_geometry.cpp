@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "../support/scratch_directory.hpp"
 #include "scene/geometry.hpp"
 
 using otm::BoundaryMesh;
@@ -22,15 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory per test (and per process: other build trees may run the same tests).
-fs::path scratch_directory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path directory =
-      fs::temp_directory_path() / ("otmsoil_" + std::string(info->test_suite_name()) + "_" +
-                                   info->name() + "_" + std::to_string(std::random_device{}()));
-  fs::create_directories(directory);
-  return directory;
-}
+using otm::test::scratch_directory;
 
 GeometrySpec rectangle(double width, double height, double spacing, double x0 = 0.0,
                        double y0 = 0.0) {

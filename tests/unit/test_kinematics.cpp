@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../support/block_scene.hpp"
 #include "core/reduce.hpp"
 #include "scene/geometry.hpp"
 #include "solver/critical_dt.hpp"
@@ -13,26 +14,9 @@ using namespace otm;
 
 namespace {
 
-Scene block_scene() {
-  Scene s;
-  s.file = "kinematics.json";
-  s.geometry.type = GeometrySpec::Type::rectangle;
-  s.geometry.width = 2.0;
-  s.geometry.height = 1.0;
-  s.geometry.spacing = 0.1;
-  s.soil.model = SoilSpec::Model::hencky;
-  s.soil.lame_lambda = 10e6;
-  s.soil.shear_modulus = 4e6;
-  s.soil.solid_density = 2700.0;
-  s.soil.porosity = 0.3;
-  s.water.bulk_modulus = 2.2e9;
-  s.water.permeability = 1e-3;
-  s.time.end = 1.0;
-  return s;
-}
-
 Model block() {
-  const Scene s = block_scene();
+  const Scene s = test::saturated_block(2.0, 1.0, 0.1);
+  // (Lame 10 MPa, G 4 MPa, n = 0.3, K_w = 2.2 GPa, k = 1e-4 m/s)
   Model m = build_model(s, discretise(s.geometry, s.file));
   initialise(m);
   return m;

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/scratch_directory.hpp"
 #include "io/vtu_writer.hpp"
 
 using otm::CsvTable;
@@ -25,15 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory per test (and per process: other build trees may run the same tests).
-fs::path scratch_directory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path directory =
-      fs::temp_directory_path() / ("otmsoil_" + std::string(info->test_suite_name()) + "_" +
-                                   info->name() + "_" + std::to_string(std::random_device{}()));
-  fs::create_directories(directory);
-  return directory;
-}
+using otm::test::scratch_directory;
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
