@@ -186,10 +186,70 @@ std::uint64_t edge_key(int a, int b) {
   return (hi << 32) | lo;
 }
 
-// Converts the 2D mesh of the current Gmsh model: nodes used by triangles, renumbered
-// 0..n-1 in ascending Gmsh tag order; triangles made counter-clockwise; one boundary per
-// named 1D physical group (unnamed groups become "physical_<tag>"), segments oriented with
-// the body on their left.
+// Morton (Z-order) key of a position on a grid of cell size h from (x0, y0).
+std::uint64_t morton_key(double x, double y, double x0, double y0, double h) {
+  auto spread = [](std::uint64_t v) {  // 21 bits -> every other bit
+    v &= 0x1FFFFF;
+    v = (v | v << 32) & 0x1F00000000FFFFull;
+    v = (v | v << 16) & 0x1F0000FF0000FFull;
+    v = (v | v << 8) & 0x100F00F00F00F00Full;
+    v = (v | v << 4) & 0x10C30C30C30C30C3ull;
+    v = (v | v << 2) & 0x1249249249249249ull;
+    return v;
+  };
+  const auto cell = [h](double v) { return static_cast<std::uint64_t>(std::max(0.0, v / h)); };
+  return spread(cell(x - x0)) | spread(cell(y - y0)) << 1;
+}
+
+// Order of `count` items by the Morton key of their positions (ties by index).
+std::vector<int> spatial_order(const std::vector<double>& x, const std::vector<double>& y,
+                               double x0, double y0, double h) {
+  std::vector<std::uint64_t> key(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) key[i] = morton_key(x[i], y[i], x0, y0, h);
+  std::vector<int> order(x.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+  return order;
+}
+
+// Renumbers the nodes and the triangles (and their points) of an unstructured mesh along a
+// Z-order curve. Gmsh numbers them in no spatial order; this way a thread's block of nodes
+// gathers mostly from its own block of points, which keeps the OpenMP phases in cache.
+void sort_spatially(Discretisation& d) {
+  if (d.node_x.empty()) return;
+  const double x0 = *std::min_element(d.node_x.begin(), d.node_x.end());
+  const double y0 = *std::min_element(d.node_y.begin(), d.node_y.end());
+  const std::vector<int> node_order = spatial_order(d.node_x, d.node_y, x0, y0, d.spacing);
+  std::vector<int> new_id(node_order.size());
+  std::vector<double> nx(node_order.size()), ny(node_order.size());
+  for (std::size_t k = 0; k < node_order.size(); ++k) {
+    new_id[node_order[k]] = static_cast<int>(k);
+    nx[k] = d.node_x[node_order[k]];
+    ny[k] = d.node_y[node_order[k]];
+  }
+  d.node_x = std::move(nx);
+  d.node_y = std::move(ny);
+  for (auto& t : d.triangles) {
+    for (int& a : t) a = new_id[a];
+  }
+  for (auto& [name, boundary] : d.boundaries) {
+    for (int& a : boundary.nodes) a = new_id[a];
+    for (auto& segment : boundary.segments) {
+      for (int& a : segment) a = new_id[a];
+    }
+    finish_boundary_nodes(boundary);
+  }
+  const std::vector<int> point_order = spatial_order(d.point_x, d.point_y, x0, y0, d.spacing);
+  std::vector<std::array<int, 3>> triangles(point_order.size());
+  for (std::size_t k = 0; k < point_order.size(); ++k) triangles[k] = d.triangles[point_order[k]];
+  d.triangles = std::move(triangles);
+  add_points(d);
+}
+
+// Converts the 2D mesh of the current Gmsh model: the nodes used by triangles and the
+// triangles, made counter-clockwise, both numbered along a Z-order curve (sort_spatially);
+// one boundary per named 1D physical group (unnamed groups become "physical_<tag>"), segments
+// oriented with the body on their left.
 Discretisation read_gmsh_model(double spacing, const std::string& scene_file,
                                const std::string& key) {
   std::vector<int> types_2d;
@@ -295,6 +355,7 @@ Discretisation read_gmsh_model(double spacing, const std::string& scene_file,
     }
     finish_boundary_nodes(boundary);
   }
+  sort_spatially(d);
   return d;
 }
 

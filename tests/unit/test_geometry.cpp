@@ -396,10 +396,10 @@ TEST(GeometryMeshFile, HandWrittenMsh2WithClockwiseTriangle) {
   const Discretisation d = discretise(g, (directory / "scene.json").string());
   expect_well_formed(d);
   ASSERT_EQ(d.node_x.size(), 4u);
-  // Nodes are renumbered in ascending tag order.
-  EXPECT_EQ(d.node_x[1], 1.0);
-  EXPECT_EQ(d.node_y[1], 0.0);
-  EXPECT_EQ(d.node_y[3], 1.0);
+  // Nodes are renumbered along a Z-order curve on cells of the spacing: (0,0), (1,0), (0,1),
+  // (1,1).
+  EXPECT_EQ(d.node_x, (std::vector<double>{0.0, 1.0, 0.0, 1.0}));
+  EXPECT_EQ(d.node_y, (std::vector<double>{0.0, 0.0, 1.0, 1.0}));
   ASSERT_EQ(d.triangles.size(), 2u);
   EXPECT_NEAR(total_volume(d), 1.0, 1e-15);
   ASSERT_EQ(d.boundaries.size(), 2u);
@@ -408,7 +408,7 @@ TEST(GeometryMeshFile, HandWrittenMsh2WithClockwiseTriangle) {
   ASSERT_EQ(fixed.segments.size(), 1u);
   EXPECT_EQ(fixed.segments[0], (std::array<int, 2>{0, 1}));  // re-oriented: body on the left
   const BoundaryMesh& right = d.boundaries.at("physical_7");
-  EXPECT_EQ(right.segments[0], (std::array<int, 2>{1, 2}));
+  EXPECT_EQ(right.segments[0], (std::array<int, 2>{1, 3}));
   fs::remove_all(directory);
 }
 
