@@ -137,6 +137,7 @@ double CriticalTimeStep::estimate(const Model& m, int iterations) {
     }
   }
   dt_critical_ = omega2 > 0.0 ? 2.0 / std::sqrt(omega2) : 0.0;
+  ++estimates_;
   return dt_critical_;
 }
 

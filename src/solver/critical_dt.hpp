@@ -15,10 +15,12 @@ class CriticalTimeStep {
   // Returns dt_crit [s] and remembers it.
   double estimate(const Model& m, int iterations);
   double last() const { return dt_critical_; }
+  long estimates() const { return estimates_; }
 
  private:
   std::array<Array, 4> vector_;  // current eigenvector guess (u_x, u_y, w_x, w_y)
   double dt_critical_ = 0.0;
+  long estimates_ = 0;
 };
 
 }  // namespace otm

@@ -25,6 +25,9 @@ namespace {
 constexpr int kFirstPowerIterations = 60;
 constexpr int kUpdatePowerIterations = 10;
 constexpr int kEnergyCheckEvery = 10;
+// Re-estimate dt_crit early once some point's volume has changed this much since the last
+// estimate (nodes crowd together under compression and Q = K_w / n grows as n falls).
+constexpr double kVolumeChangeForNewDt = 0.05;
 
 class Unstable : public std::runtime_error {
  public:
@@ -223,6 +226,15 @@ class Progress {
   double start_, last_;
 };
 
+// max_i |a_i / b_i - 1|; a max, so the result does not depend on the thread count.
+double largest_relative_change(const Array& a, const Array& b) {
+  double largest = 0.0;
+  const long n = static_cast<long>(a.size());
+#pragma omp parallel for schedule(static) reduction(max : largest)
+  for (long i = 0; i < n; ++i) largest = std::max(largest, std::abs(a[i] / b[i] - 1.0));
+  return largest;
+}
+
 std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer, fmt, a, b, c, d);
@@ -293,6 +305,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   try {
     initialise(m);
     critical.estimate(m, kFirstPowerIterations);
+    Array J_at_estimate = m.points.J;
     dt = choose_dt();
     if (!accelerations(m, m.time, dt)) throw Unstable("non-finite initial accelerations");
     energy.start(m);
@@ -304,8 +317,12 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     const long max_steps = scene.time.max_steps ? *scene.time.max_steps : -1;
     const double loop_start = omp_get_wtime();
     while (m.time < scene.time.end * (1.0 - 1e-12) && (max_steps < 0 || m.step < max_steps)) {
-      if (m.step > 0 && m.step % scene.time.critical_dt_every == 0) {
+      const bool volume_changed =
+          m.step % kEnergyCheckEvery == 0 &&
+          largest_relative_change(m.points.J, J_at_estimate) > kVolumeChangeForNewDt;
+      if (m.step > 0 && (m.step % scene.time.critical_dt_every == 0 || volume_changed)) {
         critical.estimate(m, kUpdatePowerIterations);
+        J_at_estimate = m.points.J;
         dt = choose_dt();
       }
       const double step_dt = std::min(dt, scene.time.end - m.time);
@@ -371,6 +388,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   summary["time"] = m.time;
   summary["dt"] = dt;
   summary["dt_critical"] = critical.last();
+  summary["dt_critical_estimates"] = critical.estimates();
   summary["points"] = m.points.count;
   summary["nodes"] = m.nodes.count;
   summary["threads"] = omp_get_max_threads();

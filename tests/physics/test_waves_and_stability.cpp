@@ -9,6 +9,8 @@
 
 #include "physics/mixture.hpp"
 #include "physics_util.hpp"
+#include "solver/critical_dt.hpp"
+#include "solver/explicit_step.hpp"
 
 using namespace otm;
 using nlohmann::json;
@@ -139,6 +141,26 @@ TEST(Stability, StoppedWithExitCode3AtElevenTenthsOfCriticalDt) {
   EXPECT_NE(r.message.find("step"), std::string::npos) << r.message;
   const json summary = test::read_json(dir + "/summary.json");
   EXPECT_EQ(summary["status"], "unstable");
+}
+
+TEST(Stability, CriticalDtIsReestimatedWhenVolumesChange) {
+  // A drained column squeezed by 10% at a prescribed top velocity: with the regular cadence
+  // switched off, the 5% volume-change trigger still re-estimates dt_crit, which shrinks as
+  // the nodes crowd together.
+  json j = test::column(0.2, 1.0, 0.1, 0.1);
+  j["boundaries"]["top"] = {{"u_y", {{"velocity", -1.0}}}};
+  j["time"] = {{"end", 0.1}, {"cfl", 0.5}, {"critical_dt_every", 1000000}};
+  const Scene scene = test::scene_from(j, "squeeze");
+  const std::string dir = test::temp_dir("squeeze");
+  const RunResult r = test::run_quiet(scene, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  const json summary = test::read_json(dir + "/summary.json");
+  EXPECT_GE(summary["dt_critical_estimates"].get<long>(), 2);
+  const Scene fresh = test::scene_from(j, "squeeze_start");
+  Model m = prepare_model(fresh);
+  initialise(m);
+  const double dt_start = CriticalTimeStep().estimate(m, 60);
+  EXPECT_LT(summary["dt_critical"].get<double>(), dt_start);
 }
 
 TEST(Stability, SemiImplicitDragStableWhereExplicitDragIsNot) {
