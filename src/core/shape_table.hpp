@@ -47,4 +47,25 @@ inline PointGradient point_gradient(const ShapeTable& s, std::size_t p, const do
   return g;
 }
 
+// Gather at node a of point resultants S (symmetric, per point: xx, yy, xy) and P (scalar)
+// through the transpose, in ascending point order:
+// u = sum S grad N_a (the 2D divergence form), w = sum P grad N_a.
+struct NodeGather {
+  double ux = 0.0, uy = 0.0, wx = 0.0, wy = 0.0;
+};
+
+inline NodeGather gather_resultants(const ShapeTable& s, std::size_t a, const double* sxx,
+                                    const double* syy, const double* sxy, const double* p) {
+  NodeGather g;
+  for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
+    const int e = s.node_entry[k], i = s.node_entry_point[k];
+    const double nx = s.dNdx[e], ny = s.dNdy[e];
+    g.ux += sxx[i] * nx + sxy[i] * ny;
+    g.uy += sxy[i] * nx + syy[i] * ny;
+    g.wx += p[i] * nx;
+    g.wy += p[i] * ny;
+  }
+  return g;
+}
+
 }  // namespace otm

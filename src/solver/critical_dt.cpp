@@ -41,19 +41,11 @@ void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<A
   }
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
-    double ux = 0.0, uy = 0.0, wx = 0.0, wy = 0.0;
-    for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
-      const int e = s.node_entry[k], i = s.node_entry_point[k];
-      const double nx = s.dNdx[e], ny = s.dNdy[e];
-      ux += sxx[i] * nx + sxy[i] * ny;
-      uy += sxy[i] * nx + syy[i] * ny;
-      wx += sp[i] * nx;
-      wy += sp[i] * ny;
-    }
-    y[kUx][a] = ux;
-    y[kUy][a] = uy;
-    y[kWx][a] = wx;
-    y[kWy][a] = wy;
+    const NodeGather g = gather_resultants(s, a, sxx.data(), syy.data(), sxy.data(), sp.data());
+    y[kUx][a] = g.ux;
+    y[kUy][a] = g.uy;
+    y[kWx][a] = g.wx;
+    y[kWy][a] = g.wy;
   }
 }
 

@@ -212,24 +212,19 @@ bool accelerations(Model& m, double t, double dt) {
 
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
-    double fux = 0.0, fuy = 0.0, fwx = 0.0, fwy = 0.0;
-    for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
-      const int e = s.node_entry[k], i = s.node_entry_point[k];
-      const double nx = s.dNdx[e], ny = s.dNdy[e];
-      fux -= m.total_stress_xx_V[i] * nx + m.total_stress_xy_V[i] * ny;
-      fuy -= m.total_stress_xy_V[i] * nx + m.total_stress_yy_V[i] * ny;
-      fwx += m.pore_pressure_V[i] * nx;
-      fwy += m.pore_pressure_V[i] * ny;
-    }
+    // f_u = -integral (sigma' - p I) grad N, f_w = +integral p grad N (reference §6.4).
+    const NodeGather g =
+        gather_resultants(s, a, m.total_stress_xx_V.data(), m.total_stress_yy_V.data(),
+                          m.total_stress_xy_V.data(), m.pore_pressure_V.data());
     const double body_u = n.mass_mixture[a], body_w = n.mass_water[a];
     n.external_force[kUx][a] = body_u * gx;
     n.external_force[kUy][a] = body_u * gy;
     n.external_force[kWx][a] = body_w * gx;
     n.external_force[kWy][a] = body_w * gy;
-    n.force[kUx][a] = fux + body_u * gx;
-    n.force[kUy][a] = fuy + body_u * gy;
-    n.force[kWx][a] = fwx + body_w * gx;
-    n.force[kWy][a] = fwy + body_w * gy;
+    n.force[kUx][a] = body_u * gx - g.ux;
+    n.force[kUy][a] = body_u * gy - g.uy;
+    n.force[kWx][a] = body_w * gx + g.wx;
+    n.force[kWy][a] = body_w * gy + g.wy;
   }
   boundary_forces(m, t);
 

@@ -9,28 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "../support/node_grid.hpp"
 #include "core/lme.hpp"
 
 namespace {
 
 using otm::LmeSettings;
 
-struct NodeSet {
-  std::vector<double> x, y;
-  int size() const { return static_cast<int>(x.size()); }
-};
-
-// nx * ny nodes at spacing h from the origin.
-NodeSet grid(int nx, int ny, double h) {
-  NodeSet s;
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      s.x.push_back(i * h);
-      s.y.push_back(j * h);
-    }
-  }
-  return s;
-}
+using otm::test::grid;
+using otm::test::NodeSet;
 
 NodeSet within(const NodeSet& all, double x, double y, double radius) {
   NodeSet s;

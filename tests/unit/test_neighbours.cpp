@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "../support/node_grid.hpp"
 #include "core/neighbours.hpp"
 
 namespace {
@@ -22,9 +23,7 @@ const char* name(Method m) {
   return m == Method::cell_list ? "cell list" : "kd-tree";
 }
 
-struct NodeSet {
-  std::vector<double> x, y;
-};
+using otm::test::NodeSet;
 
 NodeSet random_nodes(std::size_t n, double size, unsigned seed) {
   std::mt19937 rng(seed);
@@ -38,14 +37,7 @@ NodeSet random_nodes(std::size_t n, double size, unsigned seed) {
 }
 
 NodeSet grid_nodes(int nx, int ny, double h) {
-  NodeSet s;
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      s.x.push_back(i * h);
-      s.y.push_back(j * h);
-    }
-  }
-  return s;
+  return otm::test::grid(nx, ny, h);
 }
 
 // Random points over and beyond the box [0, size]^2, the nodes themselves, midpoints, and
