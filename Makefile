@@ -5,7 +5,8 @@
 #   make run        run the default scene (SCENE=input/xyz.json to choose another)
 #   make test       all tests (unit + coarse physics), via ctest
 #   make bench      Google Benchmark figures (ns per point-step, per phase, 1 and 2 threads)
-#   make validate   validation runs and plots under validation/
+#   make validate   validation runs and plots under validation/ (within 30 minutes)
+#   make validate-full  the same plus the long runs (fine sweeps, resolved boundary layers)
 #   make sanitize   unit tests under AddressSanitizer + UBSan (Debug)
 
 BUILD ?= build
@@ -17,7 +18,7 @@ else
 endif
 CTEST_JOBS ?= 2
 
-.PHONY: all deps configure build run test bench validate sanitize format clean
+.PHONY: all deps configure build run test bench validate validate-full sanitize format clean
 
 all: build
 
@@ -43,7 +44,11 @@ bench: build
 	validation/bench.sh $(BUILD)
 
 validate: build
-	validation/run_validation.sh $(BUILD)
+	validation/run_validation.sh $(BUILD) validate
+
+validate-full: build
+	@start=$$(date +%s); validation/run_validation.sh $(BUILD) full; rc=$$?; \
+	  echo "validate-full: $$(( $$(date +%s) - start )) s"; exit $$rc
 
 sanitize:
 	@scripts/install_deps.sh
