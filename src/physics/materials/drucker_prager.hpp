@@ -27,10 +27,27 @@ struct DruckerPragerParameters {
 };
 
 // Which branch of the return map a point took in its last update.
+//  - elastic:   Phi_tr <= 0.
+//  - classical: Phi_tr > 0 and p_tr <= p_lim (§7.1 step 5, closed form).
+//  - apex:      p_tr > p_lim and alpha_Q > 0 (§7.1 step 6, Newton on dgamma_2).
+//  - cutoff:    p_tr > p_lim and alpha_Q <= 0 (psi <= 0), where no apex return exists: the
+//               classical return would flip the deviator (2 G dgamma > ||s_tr||) and the flow
+//               rule can no longer bring p to the apex. Policy: s = 0 and p = beta c_{k+1} /
+//               (3 alpha_F) (the apex of the updated cone, so Phi = 0 exactly); the plastic
+//               strain increment is whatever takes eps^tr to that state, deviatoric part
+//               e^tr (= dgamma1 n) and volumetric part (p_tr - p)/K, and the cohesion is
+//               hardened by its norm like the apex branch, c_{k+1} = c_k + H R with
+//               R = sqrt(dgamma1^2 + ((p_tr - p)/K)^2 / 3) >= 0 (solved by Newton on p).
+//               Why: it is the apex return with the volumetric flow left free (for alpha_Q > 0
+//               it gives exactly the apex result), it ends on the yield surface, and it is
+//               continuous with the classical return at p_tr = p_lim (there R = sqrt(1 + 3
+//               alpha_Q^2) dgamma1 and p = apex). The alternative p = min(p_tr, apex) would
+//               end strictly inside the cone and jump by up to (apex - p_lim) at p_lim.
 enum class ReturnMode : int { elastic = 0, classical = 1, apex = 2, cutoff = 3 };
 
 // Per-point state: elastic left Cauchy-Green tensor (plane strain, zz kept), current cohesion
-// and equivalent plastic strain.
+// and equivalent plastic strain. Start from DruckerPrager::initial_state() (cohesion = c0), or
+// set elastic_b from elastic_b_for_stress for a prestressed point.
 struct PlasticState {
   SymTensor elastic_b{1.0, 1.0, 1.0, 0.0};
   double cohesion = 0.0;
@@ -41,10 +58,10 @@ struct PlasticState {
 struct PrincipalReturn {
   std::array<double, 3> tau{};             // principal Kirchhoff stresses [Pa]
   std::array<double, 3> elastic_strain{};  // principal elastic log strains after the return
-  double delta_gamma = 0.0;   // classical: the multiplier; apex: delta_gamma_2
-  double delta_gamma1 = 0.0;  // apex only: ||s_tr|| / (2 G)
-  double cohesion = 0.0;      // c_{k+1}
-  double delta_plastic_strain = 0.0;
+  double delta_gamma = 0.0;           // classical: the multiplier; apex: delta_gamma_2; cutoff: 0
+  double delta_gamma1 = 0.0;          // apex and cutoff: ||s_tr|| / (2 G)
+  double cohesion = 0.0;              // c_{k+1}
+  double delta_plastic_strain = 0.0;  // ||delta eps^p|| (Frobenius, principal components)
   ReturnMode mode = ReturnMode::elastic;
 };
 
@@ -56,20 +73,39 @@ struct DruckerPrager {
   double H = 0.0;           // hardening modulus [Pa]
   double c0 = 0.0;          // initial cohesion [Pa]
 
+  // alpha_F, alpha_Q, beta from the cone matching table of §4.1 (angles in radians).
+  // phi = 0 is allowed (alpha_F = 0: the apex is at infinity, every plastic step is classical).
+  // Assumes |H| beta / (3 alpha_F) well below K (true for soils by orders of magnitude), which
+  // keeps the scalar Newton equations of the apex and cut-off branches monotone. The cohesion
+  // is not bounded below: with H < 0 it reaches zero at an equivalent plastic strain c0 / |H|.
   static DruckerPrager from(const DruckerPragerParameters& parameters);
+
+  PlasticState initial_state() const { return {SymTensor{1.0, 1.0, 1.0, 0.0}, c0, 0.0}; }
 
   // Yield function at principal Kirchhoff stresses tau and cohesion c [Pa].
   double yield(const std::array<double, 3>& tau, double c) const;
 
-  // Return map from the trial principal elastic log strains with the cohesion c_k.
+  // Apex pressure beta c / (3 alpha_F) of the cone with cohesion c (+inf if alpha_F = 0).
+  double apex_pressure(double c) const;
+  // p_lim of §7.1 step 4 for a trial deviator norm ||s_tr|| and cohesion c_k: the trial
+  // pressure above which the classical return would reverse the deviator (+inf if alpha_F = 0).
+  double apex_limit_pressure(double trial_deviator_norm, double c) const;
+
+  // Return map from the trial principal elastic log strains (any order) with the cohesion c_k.
   PrincipalReturn return_map(const std::array<double, 3>& trial_strain, double cohesion) const;
 
   // Consistent tangent d tau_A / d eps^tr_B (principal 3x3, row-major) at the given trial state.
   std::array<double, 9> principal_tangent(const std::array<double, 3>& trial_strain,
                                           double cohesion) const;
+  // Both at once (one return map); tangent may be null.
+  PrincipalReturn return_map_with_tangent(const std::array<double, 3>& trial_strain,
+                                          double cohesion, std::array<double, 9>* tangent) const;
 
   // One step: b^e_tr = f b^e_k f^T with the incremental deformation gradient f (plane strain,
-  // f_zz = 1); updates the state and returns the Kirchhoff stress. Objective under rotations.
+  // f_zz = 1, so b^e_zz enters the trial unchanged); closed-form 2x2 spectral decomposition,
+  // return map, b^e_{k+1} = sum exp(2 eps^e_A) n_A (x) n_A. Updates the state (b^e, cohesion,
+  // plastic_strain += delta) and returns the Kirchhoff stress tau = sum tau_A n_A (x) n_A.
+  // Objective under rotations. Requires det f > 0.
   SymTensor update(const Tensor2& f, PlasticState& state, ReturnMode* mode = nullptr) const;
 
   // Elastic state b^e consistent with a given Kirchhoff stress (inverse Hencky), for the
@@ -78,7 +114,8 @@ struct DruckerPrager {
 
   // Kirchhoff stress of an elastic state (Hencky on the principal log strains of b^e).
   SymTensor stress_of(const SymTensor& elastic_b) const;
-  // Elastic stored energy per reference volume [J/m^3] of b^e.
+  // Elastic stored energy per reference volume [J/m^3] of b^e: 1/2 K eps_v^2 + G ||e||^2 on the
+  // principal log strains.
   double stored_energy_of(const SymTensor& elastic_b) const;
 };
 
