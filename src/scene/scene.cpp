@@ -833,9 +833,12 @@ SolverSpec parse_solver(const json& j, const Loc& loc) {
   static const EnumTable<D> kDrag = {{"explicit", D::explicit_},
                                      {"trapezoidal", D::trapezoidal},
                                      {"backward_euler", D::backward_euler}};
-  Obj o(j, loc, {"drag", "energy_growth_limit"});
+  using P = SolverSpec::PressureSmoothing;
+  static const EnumTable<P> kSmoothing = {{"none", P::none}, {"nodal", P::nodal}};
+  Obj o(j, loc, {"drag", "pressure_smoothing", "energy_growth_limit"});
   SolverSpec s;
   s.drag = o.enumeration_or("drag", kDrag, s.drag);
+  s.pressure_smoothing = o.enumeration_or("pressure_smoothing", kSmoothing, s.pressure_smoothing);
   s.energy_growth_limit = o.number_or("energy_growth_limit", s.energy_growth_limit);
   if (!(s.energy_growth_limit > 1.0))
     o.at("energy_growth_limit")

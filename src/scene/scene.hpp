@@ -92,6 +92,11 @@ struct SolverSpec {
   // explicit 0, trapezoidal (the seed's) 0.5, backward Euler 1.
   enum class Drag { explicit_, trapezoidal, backward_euler };
   Drag drag = Drag::trapezoidal;
+  // Pore-pressure increment of phase 4 as computed at the points (none), or projected onto
+  // the nodes and interpolated back (nodal) against checkerboard pressures near the
+  // undrained-incompressible limit (input/README.md, "solver").
+  enum class PressureSmoothing { none, nodal };
+  PressureSmoothing pressure_smoothing = PressureSmoothing::none;
   double energy_growth_limit = 10.0;  // stability guard factor, see README "Stability"
 };
 

@@ -109,6 +109,41 @@ void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& 
   }
 }
 
+void update_pore_pressure_nodal(Model& m) {
+  Points& points = m.points;
+  const ShapeTable& s = m.shape;  // still the table of the configuration at the step start
+  const long np = static_cast<long>(points.count), nn = static_cast<long>(m.nodes.count);
+  // The point increments dp = -Q(n) (d ln J + d div w), weighted by the point volume.
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p) {
+    const double n = porosity_from_J(points.porosity0[p], points.J[p]);
+    points.porosity[p] = n;
+    const double Q = storage_modulus(n, m.water_bulk_modulus, m.grain_bulk_modulus);
+    m.pressure_increment_V[p] = -Q * (m.delta_ln_J[p] + m.delta_div_w[p]) * points.volume[p];
+    points.div_w[p] += m.delta_div_w[p];
+  }
+  // Nodal projection dp_a = sum N dp V / sum N V, gathered over the transpose in point order.
+#pragma omp parallel for schedule(static)
+  for (long a = 0; a < nn; ++a) {
+    double weighted = 0.0, weight = 0.0;
+    for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
+      const int e = s.node_entry[k], i = s.node_entry_point[k];
+      weighted += s.N[e] * m.pressure_increment_V[i];
+      weight += s.N[e] * points.volume[i];
+    }
+    m.node_pressure_increment[a] = weight > 0.0 ? weighted / weight : 0.0;
+  }
+  // Interpolated back with the same shape functions: dp_p = sum N_a dp_a.
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p) {
+    double dp = 0.0;
+    for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
+      dp += s.N[e] * m.node_pressure_increment[s.node[e]];
+    }
+    points.pore_pressure[p] += dp;
+  }
+}
+
 void reconnect(Model& m) {
   compute_shape_table(m.points, m.nodes, m.search, m.lme, m.shape);
 }
@@ -294,8 +329,12 @@ bool explicit_step(Model& m, double dt, PhaseSeconds& seconds) {
   timed(kMove, [&] { move(m.nodes, m.points, m.shape); });
   timed(kDeform, [&] { deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w); });
   timed(kPorePressure, [&] {
-    update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
-                         m.grain_bulk_modulus);
+    if (m.nodal_pressure_smoothing) {
+      update_pore_pressure_nodal(m);
+    } else {
+      update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
+                           m.grain_bulk_modulus);
+    }
   });
   timed(kReconnect, [&] { reconnect(m); });
   timed(kLumpMasses, [&] { lump_masses(m); });

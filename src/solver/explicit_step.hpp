@@ -39,6 +39,11 @@ void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& 
 // 4. Porosity n = 1 - (1 - n0)/J and pore pressure dp = -Q(n) (d ln J + d div w).
 void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& delta_div_w,
                           double water_bulk, double grain_bulk);
+// 4'. The same with solver.pressure_smoothing = "nodal": the point increments dp are projected
+//    onto the nodes with the shape functions of the step start, dp_a = sum N dp V / sum N V,
+//    and interpolated back, dp_p = sum N_a dp_a (a nodal average of the volumetric response
+//    that removes the checkerboard mode of equal-order u-w near the undrained limit).
+void update_pore_pressure_nodal(Model& m);
 // 5. Neighbours within the support radius and LME functions at the new positions.
 void reconnect(Model& m);
 // 6. Mixture density and the four lumped nodal quantities of §6.4.

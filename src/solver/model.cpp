@@ -73,6 +73,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.gravity = scene.gravity;
   m.base_acceleration = scene.base_acceleration;
   m.drag_gamma = drag_gamma(scene.solver.drag);
+  m.nodal_pressure_smoothing =
+      scene.solver.pressure_smoothing == SolverSpec::PressureSmoothing::nodal;
 
   for (const auto& [name, bc] : scene.boundaries) {
     const BoundaryMesh& boundary = mesh.boundaries.at(name);
@@ -108,6 +110,10 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   }
   m.drag_force[0].assign(nn, 0.0);
   m.drag_force[1].assign(nn, 0.0);
+  if (m.nodal_pressure_smoothing) {
+    m.pressure_increment_V.assign(np, 0.0);
+    m.node_pressure_increment.assign(nn, 0.0);
+  }
   return m;
 }
 

@@ -46,6 +46,7 @@ struct Model {
   std::array<double, 2> gravity{0.0, 0.0};
   std::optional<BaseAccelerationSpec> base_acceleration;
   double drag_gamma = 0.5;  // drag at wdot_pred + drag_gamma dt wddot (reference §6.3)
+  bool nodal_pressure_smoothing = false;  // solver.pressure_smoothing = "nodal"
 
   std::vector<PrescribedVelocity> prescribed_velocities;
   std::vector<TractionLoad> loads;
@@ -55,6 +56,9 @@ struct Model {
   Array delta_ln_J, delta_div_w;                                                   // phase 3 -> 4
   Array point_mass, point_water_mass, point_water_mass_over_n, point_drag;         // phase 6
   Array total_stress_xx_V, total_stress_yy_V, total_stress_xy_V, pore_pressure_V;  // phase 7
+
+  // Phase 4 with nodal pressure smoothing: point dp V and the nodal projection of dp.
+  Array pressure_increment_V, node_pressure_increment;
 
   // Drag force on the relative flow (x, y) of the current step, for the energy balance.
   std::array<Array, 2> drag_force;

@@ -154,6 +154,7 @@ TEST(SceneParse, DefaultsApplied) {
   EXPECT_DOUBLE_EQ(s.lme.skin, 0.3);
   EXPECT_EQ(s.solver.drag, otm::SolverSpec::Drag::trapezoidal);
   EXPECT_DOUBLE_EQ(s.solver.energy_growth_limit, 10.0);
+  EXPECT_EQ(s.solver.pressure_smoothing, otm::SolverSpec::PressureSmoothing::none);
   EXPECT_EQ(s.output.every, 0);
   EXPECT_DOUBLE_EQ(s.output.interval, 1.0 / 50.0);
   EXPECT_TRUE(s.output.vtu);
@@ -542,6 +543,9 @@ TEST(SceneErrors, UnknownEnumStrings) {
   j = base();
   j["solver"] = {{"drag", "implicit"}};
   expect_error_at(j, "solver.drag", "allowed \"explicit\", \"trapezoidal\", \"backward_euler\"");
+  j = base();
+  j["solver"] = {{"pressure_smoothing", "bbar"}};
+  expect_error_at(j, "solver.pressure_smoothing", "allowed \"none\", \"nodal\"");
   j = base();
   j["boundaries"]["bottom"]["u_y"] = "fixd";
   expect_error_at(j, "boundaries.bottom.u_y", "did you mean \"fixed\"?");

@@ -1,0 +1,154 @@
+// solver.pressure_smoothing (input/README.md, "solver"): near the undrained-incompressible limit
+// (input/default.json's strip load with K_w = 2.2e9 Pa and k = 1e-6 m/s, coarse) the
+// checkerboard indicator of the pore pressure (RMS of p minus its neighbourhood mean over the
+// RMS of p, validation/pore_pressure_indicators.py) falls by a clear factor with "nodal";
+// Terzaghi (reference §1) still meets its tolerances with "nodal"; "none" is byte-identical to
+// a scene without the key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "physics/mixture.hpp"
+#include "physics_util.hpp"
+
+using namespace otm;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// RMS(p - mean of p over the other points within 1.5 h) / RMS(p), at the initial positions.
+double checkerboard_indicator(const Points& points, double spacing) {
+  const double radius2 = 1.5 * 1.5 * spacing * spacing;
+  double deviation2 = 0.0, value2 = 0.0;
+  for (std::size_t i = 0; i < points.count; ++i) {
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t j = 0; j < points.count; ++j) {
+      const double dx = points.x0[j] - points.x0[i], dy = points.y0[j] - points.y0[i];
+      if (j != i && dx * dx + dy * dy <= radius2) sum += points.pore_pressure[j], ++count;
+    }
+    const double p = points.pore_pressure[i];
+    const double local = count > 0 ? sum / count : p;
+    deviation2 += (p - local) * (p - local);
+    value2 += p * p;
+  }
+  return std::sqrt(deviation2 / value2);
+}
+
+std::vector<std::string> undrained_strip(const std::string& smoothing) {
+  return {"geometry.spacing=0.4",
+          "water.bulk_modulus=2.2e9",
+          "water.permeability=1e-6",
+          "time.end=0.3",
+          "output.vtu=false",
+          "output.probe_every=10",
+          "solver.pressure_smoothing=" + smoothing};
+}
+
+struct StripResult {
+  double indicator = 0.0, settlement = 0.0;
+};
+
+StripResult run_strip(const std::string& smoothing) {
+  const Scene scene =
+      load_scene(test::source_path("input/default.json"), undrained_strip(smoothing));
+  StripResult result;
+  auto observer = [&](const Model& m) {
+    if (m.time < scene.time.end * (1 - 1e-12)) return;
+    result.indicator = checkerboard_indicator(m.points, scene.geometry.spacing);
+    int count = 0;  // mean settlement of the nodes under the strip (x <= 1 m on the surface)
+    for (std::size_t a = 0; a < m.nodes.count; ++a) {
+      if (m.nodes.y0[a] > 4.0 - 1e-9 && m.nodes.x0[a] < 1.0 + 1e-9)
+        result.settlement -= m.nodes.uy[a], ++count;
+    }
+    result.settlement /= count;
+  };
+  const RunResult r = test::run_quiet(scene, test::temp_dir("strip_" + smoothing), observer);
+  EXPECT_EQ(r.exit_code, 0) << r.message;
+  return result;
+}
+
+double terzaghi_pressure(double zeta, double Tv) {  // p / p0, zeta = z / H from the drained top
+  double sum = 0.0;
+  for (int m = 0; m < 2000; ++m) {
+    const double M = (2 * m + 1) * kPi / 2;
+    sum += 2.0 / M * std::sin(M * zeta) * std::exp(-M * M * Tv);
+    if (M * M * Tv > 40) break;
+  }
+  return sum;
+}
+
+}  // namespace
+
+TEST(PressureSmoothing, NodalRemovesTheCheckerboardNearTheUndrainedLimit) {
+  const StripResult none = run_strip("none"), nodal = run_strip("nodal");
+  std::printf(
+      "checkerboard indicator: none %.4f, nodal %.4f; settlement none %.4g m, nodal %.4g m\n",
+      none.indicator, nodal.indicator, none.settlement, nodal.settlement);
+  EXPECT_GT(none.indicator, 0.1);  // the unsmoothed field does oscillate here
+  EXPECT_LT(nodal.indicator, none.indicator / 3.0);
+  EXPECT_GT(nodal.settlement, 0.0);
+}
+
+TEST(PressureSmoothing, NoneIsByteIdenticalToNoKey) {
+  std::vector<std::string> with_key = undrained_strip("none"), without_key = with_key;
+  without_key.pop_back();
+  with_key[3] = without_key[3] = "time.end=0.05";
+  const std::string a = test::temp_dir("none_key"), b = test::temp_dir("no_key");
+  const std::string scene = test::source_path("input/default.json");
+  ASSERT_EQ(test::run_quiet(load_scene(scene, with_key), a).exit_code, 0);
+  ASSERT_EQ(test::run_quiet(load_scene(scene, without_key), b).exit_code, 0);
+  const std::string probes = test::read_text(a + "/probes.csv");
+  EXPECT_GT(probes.size(), 100u);
+  EXPECT_EQ(probes, test::read_text(b + "/probes.csv"));
+}
+
+// The coarse Terzaghi column of test_terzaghi.cpp with "nodal": isochrones within 0.03 p0 at
+// T_v = 0.1, 0.2, 0.5, 1 (reference §1).
+TEST(PressureSmoothing, TerzaghiStillMeetsItsTolerances) {
+  const Scene scene = load_scene(test::source_path("input/terzaghi.json"),
+                                 {"geometry.width=0.05", "output.vtu=false", "time.end=8.1",
+                                  "output.probe_every=1000", "solver.pressure_smoothing=nodal"});
+  const Derived d = derive(scene);
+  const double H = scene.geometry.height, q = 1e4;
+  const double p0 = q * d.storage_modulus / d.undrained_modulus;
+  const double ramp = scene.loads.at(0).time_function.duration;
+  const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
+  std::vector<double> pressure_error(Tv.size(), -1.0);
+  std::size_t next = 0;
+  auto observer = [&](const Model& m) {
+    if (next >= Tv.size()) return;
+    const double t_target = ramp / 2 + Tv[next] * H * H / d.consolidation_coefficient;
+    if (m.time < t_target) return;
+    const double T = (m.time - ramp / 2) * d.consolidation_coefficient / (H * H);
+    double worst = 0.0;
+    for (std::size_t p = 0; p < m.points.count; ++p) {
+      const double zeta = (H - m.points.y0[p]) / H;
+      worst =
+          std::max(worst, std::abs(m.points.pore_pressure[p] / p0 - terzaghi_pressure(zeta, T)));
+    }
+    pressure_error[next++] = worst;
+  };
+  const RunResult r = test::run_quiet(scene, test::temp_dir("terzaghi_nodal"), observer);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  ASSERT_EQ(next, Tv.size());
+  for (std::size_t i = 0; i < Tv.size(); ++i) {
+    EXPECT_LE(pressure_error[i], 0.03) << "T_v = " << Tv[i];
+    std::printf("Terzaghi (nodal smoothing) T_v = %.1f: max |p - p_ref| / p0 = %.4f\n", Tv[i],
+                pressure_error[i]);
+  }
+}
+
+TEST(PressureSmoothing, NodalIsIndependentOfTheThreadCount) {
+  std::vector<std::string> overrides = undrained_strip("nodal");
+  overrides[3] = "time.end=0.05";
+  const Scene scene = load_scene(test::source_path("input/default.json"), overrides);
+  const std::string one = test::temp_dir("one_thread"), two = test::temp_dir("two_threads");
+  ASSERT_EQ(test::run_quiet(scene, one, {}, 1).exit_code, 0);
+  ASSERT_EQ(test::run_quiet(scene, two, {}, 2).exit_code, 0);
+  const std::string probes = test::read_text(one + "/probes.csv");
+  EXPECT_GT(probes.size(), 100u);
+  EXPECT_EQ(probes, test::read_text(two + "/probes.csv"));
+}
