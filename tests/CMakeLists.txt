@@ -27,3 +27,9 @@ set(OTMSOIL_PVD_DIR ${CMAKE_BINARY_DIR}/test_output/pvd)
 add_test(NAME Output.PvdOpensWithVtkReader
          COMMAND sh -c "rm -rf '${OTMSOIL_PVD_DIR}' && '$<TARGET_FILE:otmsoil>' run '${PROJECT_SOURCE_DIR}/input/default.json' --out '${OTMSOIL_PVD_DIR}' --set time.end=0.2 && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/validation/read_pvd.py' '${OTMSOIL_PVD_DIR}/points.pvd' '${OTMSOIL_PVD_DIR}/nodes.pvd'")
 set_tests_properties(Output.PvdOpensWithVtkReader PROPERTIES LABELS physics ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The ZCB analytic oracle (u-w, u-p, consolidation; reference §2.3) reproduces every row of
+# the §2.4 tables to 1e-5 absolute (numpy only, Debian's python3).
+add_test(NAME Validation.ZcbOracleSelfTest
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/zcb.py --self-test)
+set_tests_properties(Validation.ZcbOracleSelfTest PROPERTIES LABELS unit)

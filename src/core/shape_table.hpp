@@ -47,6 +47,21 @@ inline PointGradient point_gradient(const ShapeTable& s, std::size_t p, const do
   return g;
 }
 
+// grad u alone (dry single-phase runs: no w field).
+inline PointGradient point_gradient_u(const ShapeTable& s, std::size_t p, const double* ux,
+                                      const double* uy) {
+  PointGradient g;
+  for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
+    const int a = s.node[e];
+    const double nx = s.dNdx[e], ny = s.dNdy[e];
+    g.xx += ux[a] * nx;
+    g.xy += ux[a] * ny;
+    g.yx += uy[a] * nx;
+    g.yy += uy[a] * ny;
+  }
+  return g;
+}
+
 // Gather at node a of point resultants S (symmetric, per point: xx, yy, xy) and P (scalar)
 // through the transpose, in ascending point order:
 // u = sum S grad N_a (the 2D divergence form), w = sum P grad N_a.
@@ -64,6 +79,19 @@ inline NodeGather gather_resultants(const ShapeTable& s, std::size_t a, const do
     g.uy += sxy[i] * nx + syy[i] * ny;
     g.wx += p[i] * nx;
     g.wy += p[i] * ny;
+  }
+  return g;
+}
+
+// The u part of gather_resultants alone (dry single-phase runs): wx = wy = 0.
+inline NodeGather gather_stress(const ShapeTable& s, std::size_t a, const double* sxx,
+                                const double* syy, const double* sxy) {
+  NodeGather g;
+  for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
+    const int e = s.node_entry[k], i = s.node_entry_point[k];
+    const double nx = s.dNdx[e], ny = s.dNdy[e];
+    g.ux += sxx[i] * nx + sxy[i] * ny;
+    g.uy += sxy[i] * nx + syy[i] * ny;
   }
   return g;
 }

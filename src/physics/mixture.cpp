@@ -13,6 +13,16 @@ Derived derive(const Scene& scene) {
   d.bulk_modulus = s.lame_lambda + 2.0 * s.shear_modulus / 3.0;
   d.poisson_ratio = s.lame_lambda / (2.0 * (s.lame_lambda + s.shear_modulus));
   d.constrained_modulus = s.lame_lambda + 2.0 * s.shear_modulus;
+  if (!scene.has_water) {
+    // Dry single-phase scene: no fluid (Q, c_v, drag 0); rho is the dry density (1 - n) rho_s
+    // and the only P wave is the drained one, sqrt(D / rho).
+    d.undrained_modulus = d.constrained_modulus;
+    d.mixture_density = mixture_density(s.porosity, 0.0, s.solid_density);
+    d.undrained_wave_speed = std::sqrt(d.constrained_modulus / d.mixture_density);
+    d.shear_wave_speed = std::sqrt(s.shear_modulus / d.mixture_density);
+    d.biot_fast_speed = d.undrained_wave_speed;
+    return d;
+  }
   d.storage_modulus = storage_modulus(s.porosity, w.bulk_modulus, s.grain_bulk_modulus);
   d.undrained_modulus = d.constrained_modulus + d.storage_modulus;
   d.mixture_density = mixture_density(s.porosity, w.density, s.solid_density);

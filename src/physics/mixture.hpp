@@ -41,6 +41,8 @@ struct Derived {
   double drag_rate;                         // alpha = g / (k (1/n - rho_w / rho)) [1/s]
 };
 
+// For a dry scene (no "water" block) the fluid quantities are 0, rho is the dry density and
+// the P-wave speeds are the drained one sqrt(D / rho).
 Derived derive(const Scene& scene);
 
 }  // namespace otm

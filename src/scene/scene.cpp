@@ -759,7 +759,7 @@ ComponentBC parse_component(const json& j, const Loc& loc) {
 }
 
 std::map<std::string, BoundarySpec> parse_boundaries(const json& j, const Loc& loc,
-                                                     const Body& body) {
+                                                     const Body& body, bool has_water) {
   if (!j.is_object()) not_an_object(j, loc);
   static const std::vector<std::string> kDofs = {"u_x", "u_y", "w_x", "w_y"};
   std::map<std::string, BoundarySpec> out;
@@ -770,6 +770,13 @@ std::map<std::string, BoundarySpec> parse_boundaries(const json& j, const Loc& l
       bloc.fail("unknown boundary; allowed boundaries of " + body.description + ": " +
                 plain_list(body.boundary_names) + suggestion(it.key(), body.boundary_names));
     Obj o(it.value(), bloc, {"u_x", "u_y", "w_x", "w_y", "pore_pressure"});
+    if (!has_water) {  // a dry scene has no w unknowns and no pore pressure
+      for (const char* key : {"w_x", "w_y", "pore_pressure"})
+        if (const json* v = o.find(key))
+          o.at(key).fail(*v,
+                         "is not allowed in a dry scene (no \"water\" block); allowed keys: u_x, "
+                         "u_y");
+    }
     BoundarySpec spec;
     for (std::size_t d = 0; d < kDofs.size(); ++d)
       if (const json* v = o.find(kDofs[d])) spec.dof[d] = parse_component(*v, o.at(kDofs[d]));
@@ -928,7 +935,10 @@ Scene build_scene(const json& root, const std::string& file) {
   s.name = std::filesystem::path(file).stem().string();
   const Body body = parse_geometry(o.get("geometry"), o.at("geometry"), file, s.geometry);
   s.soil = parse_soil(o.get("soil"), o.at("soil"));
-  s.water = parse_water(o.get("water"), o.at("water"));
+  if (const json* v = o.find("water"))
+    s.water = parse_water(*v, o.at("water"));
+  else
+    s.has_water = false;
   if (o.find("gravity")) s.gravity = o.point("gravity");
   if (const json* v = o.find("base_acceleration")) {
     Obj b(*v, o.at("base_acceleration"), {"amplitude", "time_function"});
@@ -941,10 +951,14 @@ Scene build_scene(const json& root, const std::string& file) {
   if (const json* v = o.find("initial")) {
     Obj i(*v, o.at("initial"), {"pore_pressure"});
     s.initial_pore_pressure = i.number_or("pore_pressure", 0.0);
+    if (!s.has_water && s.initial_pore_pressure != 0.0)
+      i.at("pore_pressure")
+          .fail(fmt(s.initial_pore_pressure) +
+                " is not allowed in a dry scene (no \"water\" block); allowed 0");
     i.finish();
   }
   if (const json* v = o.find("boundaries"))
-    s.boundaries = parse_boundaries(*v, o.at("boundaries"), body);
+    s.boundaries = parse_boundaries(*v, o.at("boundaries"), body, s.has_water);
   if (const json* v = o.find("loads")) s.loads = parse_loads(*v, o.at("loads"), body);
   s.time = parse_time(o.get("time"), o.at("time"));
   if (const json* v = o.find("lme")) s.lme = parse_lme(*v, o.at("lme"));

@@ -115,6 +115,9 @@ struct Scene {
   std::string name;  // file stem, default output folder name
   GeometrySpec geometry;
   SoilSpec soil;
+  // false when the scene has no "water" block: a dry, single-phase run (no w unknowns, no
+  // drag, pore pressure 0, mass = dry density (1 - n) rho_s); `water` then keeps its defaults.
+  bool has_water = true;
   WaterSpec water;
   std::array<double, 2> gravity{0.0, 0.0};  // [m/s^2]
   std::optional<BaseAccelerationSpec> base_acceleration;

@@ -30,7 +30,9 @@ void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<A
     const PointGradient g =
         point_gradient(s, i, x[kUx].data(), x[kUy].data(), x[kWx].data(), x[kWy].data());
     const IsotropicTangent c = tangent(m.material, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]});
-    const double Q = storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
+    // Dry: no fluid stiffness (the w dofs are not free, see is_free).
+    const double Q =
+        m.dry ? 0.0 : storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
     const double trace = g.xx + g.yy, exy = 0.5 * (g.xy + g.yx);
     const double fluid = Q * (trace + g.div_w);  // -delta p
     const double V = p.volume[i];
@@ -49,7 +51,10 @@ void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<A
   }
 }
 
-bool is_free(const Nodes& n, int d, std::size_t a) {
+// A dof that takes part in the eigenproblem; a dry model has no w dofs.
+bool is_free(const Model& m, int d, std::size_t a) {
+  const Nodes& n = m.nodes;
+  if (m.dry && d >= kWx) return false;
   return n.constraint[d][a] != Constraint::prescribed && n.mass_mixture[a] > 0.0;
 }
 
@@ -73,8 +78,8 @@ double CriticalTimeStep::estimate(const Model& m, int iterations) {
     return ordered_sum(nn, [&](std::size_t a) {
       double sum = 0.0;
       for (int dir = 0; dir < 2; ++dir) {
-        const double u = is_free(n, dir, a) ? x[dir][a] : 0.0;
-        const double w = is_free(n, dir + 2, a) ? x[dir + 2][a] : 0.0;
+        const double u = is_free(m, dir, a) ? x[dir][a] : 0.0;
+        const double w = is_free(m, dir + 2, a) ? x[dir + 2][a] : 0.0;
         sum += n.mass_mixture[a] * u * u + 2.0 * n.mass_water[a] * u * w +
                n.mass_water_over_n[a] * w * w;
       }
@@ -88,7 +93,7 @@ double CriticalTimeStep::estimate(const Model& m, int iterations) {
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < count; ++a) {
       for (int d = 0; d < 4; ++d) {
-        if (!is_free(n, d, a)) vector_[d][a] = 0.0;
+        if (!is_free(m, d, a)) vector_[d][a] = 0.0;
       }
     }
     const double norm = std::sqrt(mass_product(vector_));
@@ -102,7 +107,7 @@ double CriticalTimeStep::estimate(const Model& m, int iterations) {
     omega2 = ordered_sum(nn, [&](std::size_t a) {
       double sum = 0.0;
       for (int d = 0; d < 4; ++d) {
-        if (is_free(n, d, a)) sum += vector_[d][a] * y[d][a];
+        if (is_free(m, d, a)) sum += vector_[d][a] * y[d][a];
       }
       return sum;
     });
@@ -110,7 +115,7 @@ double CriticalTimeStep::estimate(const Model& m, int iterations) {
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < count; ++a) {
       for (int dir = 0; dir < 2; ++dir) {
-        const bool fu = is_free(n, dir, a), fw = is_free(n, dir + 2, a);
+        const bool fu = is_free(m, dir, a), fw = is_free(m, dir + 2, a);
         const double mass = n.mass_mixture[a], mw = n.mass_water[a], mn = n.mass_water_over_n[a];
         const double yu = y[dir][a], yw = y[dir + 2][a];
         double zu = 0.0, zw = 0.0;

@@ -20,6 +20,7 @@ double kinetic_energy(const Model& m) {
     const double vv = n.vx[a] * n.vx[a] + n.vy[a] * n.vy[a];
     const double vw = n.vx[a] * n.wvx[a] + n.vy[a] * n.wvy[a];
     const double ww = n.wvx[a] * n.wvx[a] + n.wvy[a] * n.wvy[a];
+    if (m.dry) return 0.5 * n.mass_mixture[a] * vv;
     return 0.5 *
            (n.mass_mixture[a] * vv + 2.0 * n.mass_water[a] * vw + n.mass_water_over_n[a] * ww);
   });
@@ -29,10 +30,11 @@ double stored_energy(const Model& m) {
   const Points& p = m.points;
   return ordered_sum(p.count, [&](std::size_t i) {
     const Tensor2 F{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]};
+    const double skeleton = p.volume0[i] * otm::stored_energy(m.material, F);
+    if (m.dry) return skeleton;  // no fluid storage
     const double Q = storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
     const double excess = p.pore_pressure[i] - p.pore_pressure0[i];
-    return p.volume0[i] * otm::stored_energy(m.material, F) +
-           p.volume[i] * excess * excess / (2.0 * Q);
+    return skeleton + p.volume[i] * excess * excess / (2.0 * Q);
   });
 }
 
@@ -53,26 +55,27 @@ void EnergyMonitor::start(const Model& m) {
 void EnergyMonitor::accumulate_work(const Model& m) {
   const Nodes& n = m.nodes;
   const std::array<const Array*, 4> increment = {&n.dux, &n.duy, &n.dwx, &n.dwy};
+  const int dofs = m.dry ? 2 : 4;  // dry: no w work and no drag
   // Trapezoidal rule over the step: (f_k + f_{k+1})/2 . (x_{k+1} - x_k).
   const double work = ordered_sum(n.count, [&](std::size_t a) {
     double sum = 0.0;
-    for (int d = 0; d < 4; ++d) {
+    for (int d = 0; d < dofs; ++d) {
       const double now = n.external_force[d][a] + n.reaction[d][a];
       sum += 0.5 * (previous_external_[d][a] + now) * (*increment[d])[a];
     }
     return sum;
   });
-  const double dissipation = ordered_sum(n.count, [&](std::size_t a) {
+  const double dissipation = m.dry ? 0.0 : ordered_sum(n.count, [&](std::size_t a) {
     return 0.5 * ((previous_drag_[0][a] + m.drag_force[0][a]) * n.dwx[a] +
                   (previous_drag_[1][a] + m.drag_force[1][a]) * n.dwy[a]);
   });
   const long nn = static_cast<long>(n.count);
-  for (int d = 0; d < 4; ++d) {
+  for (int d = 0; d < dofs; ++d) {
     Array& previous = previous_external_[d];
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < nn; ++a) previous[a] = n.external_force[d][a] + n.reaction[d][a];
   }
-  previous_drag_ = m.drag_force;
+  if (!m.dry) previous_drag_ = m.drag_force;
   balance_.external_work += work;
   balance_.drag_dissipation += dissipation;
   balance_.input += std::abs(work);

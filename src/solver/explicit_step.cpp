@@ -23,10 +23,11 @@ DofArrays dof_arrays(Nodes& n) {
 
 }  // namespace
 
-void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, double t, double dt) {
+void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, double t, double dt,
+             int dof_count) {
   const DofArrays a = dof_arrays(nodes);
   const long nn = static_cast<long>(nodes.count);
-  for (int d = 0; d < 4; ++d) {
+  for (int d = 0; d < dof_count; ++d) {
     Array &disp = *a.disp[d], &inc = *a.inc[d], &vel = *a.vel[d], &acc = *a.acc[d];
     const auto& constraint = nodes.constraint[d];
     const auto& index = nodes.prescribed_index[d];
@@ -70,12 +71,14 @@ void move(Nodes& nodes, Points& points, const ShapeTable& shape) {
 }
 
 void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& delta_ln_J,
-            Array& delta_div_w) {
+            Array& delta_div_w, bool with_water) {
   const long np = static_cast<long>(points.count);
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
-    const PointGradient g = point_gradient(shape, p, nodes.dux.data(), nodes.duy.data(),
-                                           nodes.dwx.data(), nodes.dwy.data());
+    const PointGradient g = with_water
+                                ? point_gradient(shape, p, nodes.dux.data(), nodes.duy.data(),
+                                                 nodes.dwx.data(), nodes.dwy.data())
+                                : point_gradient_u(shape, p, nodes.dux.data(), nodes.duy.data());
     // Delta F = I + grad(du) (seed step 3; reference §6.2), F <- Delta F F.
     const double fxx = 1.0 + g.xx, fxy = g.xy, fyx = g.yx, fyy = 1.0 + g.yy;
     const double Fxx = fxx * points.Fxx[p] + fxy * points.Fyx[p];
@@ -88,7 +91,7 @@ void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& 
     points.Fyy[p] = Fyy;
     const double J = Fxx * Fyy - Fxy * Fyx;
     delta_ln_J[p] = std::log(J / points.J[p]);
-    delta_div_w[p] = g.div_w;
+    if (with_water) delta_div_w[p] = g.div_w;
     points.J[p] = J;
     points.volume[p] = J * points.volume0[p];
   }
@@ -113,7 +116,41 @@ void reconnect(Model& m) {
   compute_shape_table(m.points, m.nodes, m.search, m.lme, m.shape);
 }
 
+namespace {
+
+// Dry single-phase run: the porosity follows the solid mass balance (there is no pore pressure
+// phase to update it), the point mass is the dry mass (1 - n) rho_s V, and only the nodal mass
+// is lumped.
+void lump_dry_masses(Model& m) {
+  Points& p = m.points;
+  const long np = static_cast<long>(p.count), nn = static_cast<long>(m.nodes.count);
+  const double rho_s = m.solid_density;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < np; ++i) {
+    const double n = porosity_from_J(p.porosity0[i], p.J[i]);
+    p.porosity[i] = n;
+    p.density[i] = (1.0 - n) * rho_s;
+    m.point_mass[i] = p.density[i] * p.volume[i];
+  }
+  const ShapeTable& s = m.shape;
+  Nodes& nodes = m.nodes;
+#pragma omp parallel for schedule(static)
+  for (long a = 0; a < nn; ++a) {
+    double mass = 0.0;
+    for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
+      mass += s.N[s.node_entry[k]] * m.point_mass[s.node_entry_point[k]];
+    }
+    nodes.mass_mixture[a] = mass;
+  }
+}
+
+}  // namespace
+
 void lump_masses(Model& m) {
+  if (m.dry) {
+    lump_dry_masses(m);
+    return;
+  }
   Points& p = m.points;
   const long np = static_cast<long>(p.count), nn = static_cast<long>(m.nodes.count);
   const double rho_w = m.water_density, rho_s = m.solid_density;
@@ -150,6 +187,7 @@ void effective_stress(Model& m) {
   Points& p = m.points;
   const long np = static_cast<long>(p.count);
   const Material& material = m.material;
+  const bool with_water = !m.dry;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < np; ++i) {
     const Tensor2 F{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]};
@@ -163,7 +201,7 @@ void effective_stress(Model& m) {
     m.total_stress_xx_V[i] = V * (p.sxx[i] - pw);
     m.total_stress_yy_V[i] = V * (p.syy[i] - pw);
     m.total_stress_xy_V[i] = V * p.sxy[i];
-    m.pore_pressure_V[i] = V * pw;
+    if (with_water) m.pore_pressure_V[i] = V * pw;
   }
 }
 
@@ -203,7 +241,49 @@ void boundary_forces(Model& m, double t) {
 
 }  // namespace
 
+namespace {
+
+// Dry single-phase run: f_u = external - integral sigma' grad N and a_u = f_u / m per node and
+// direction (the 2x2 solve of the saturated case reduced to its u row, with m_w = 0).
+bool dry_accelerations(Model& m, double t) {
+  Nodes& n = m.nodes;
+  const ShapeTable& s = m.shape;
+  const long nn = static_cast<long>(n.count);
+  const double base = base_acceleration_at(m, t);
+  const double gx = m.gravity[0] - base, gy = m.gravity[1];
+#pragma omp parallel for schedule(static)
+  for (long a = 0; a < nn; ++a) {
+    const NodeGather g = gather_stress(s, a, m.total_stress_xx_V.data(), m.total_stress_yy_V.data(),
+                                       m.total_stress_xy_V.data());
+    const double body = n.mass_mixture[a];
+    n.external_force[kUx][a] = body * gx;
+    n.external_force[kUy][a] = body * gy;
+    n.force[kUx][a] = body * gx - g.ux;
+    n.force[kUy][a] = body * gy - g.uy;
+  }
+  boundary_forces(m, t);
+  int non_finite = 0;
+#pragma omp parallel for schedule(static) reduction(| : non_finite)
+  for (long a = 0; a < nn; ++a) {
+    const double mass = n.mass_mixture[a];
+    for (int dir = 0; dir < 2; ++dir) {
+      Array& acc = dir == 0 ? n.ax : n.ay;
+      const double f = n.force[dir][a];
+      const bool prescribed = n.constraint[dir][a] == Constraint::prescribed;
+      double au = acc[a];  // the prescribed value where prescribed
+      if (!prescribed) au = mass > 0.0 ? f / mass : 0.0;
+      acc[a] = au;
+      n.reaction[dir][a] = prescribed ? mass * au - f : 0.0;
+      if (!std::isfinite(au)) non_finite |= 1;
+    }
+  }
+  return non_finite == 0;
+}
+
+}  // namespace
+
 bool accelerations(Model& m, double t, double dt) {
+  if (m.dry) return dry_accelerations(m, t);
   Nodes& n = m.nodes;
   const ShapeTable& s = m.shape;
   const long nn = static_cast<long>(n.count);
@@ -269,10 +349,10 @@ bool accelerations(Model& m, double t, double dt) {
   return non_finite == 0;
 }
 
-void correct(Nodes& nodes, double dt) {
+void correct(Nodes& nodes, double dt, int dof_count) {
   const DofArrays a = dof_arrays(nodes);
   const long nn = static_cast<long>(nodes.count);
-  for (int d = 0; d < 4; ++d) {
+  for (int d = 0; d < dof_count; ++d) {
     Array &vel = *a.vel[d], &acc = *a.acc[d];
     const auto& constraint = nodes.constraint[d];
 #pragma omp parallel for schedule(static)
@@ -290,18 +370,21 @@ bool explicit_step(Model& m, double dt, PhaseSeconds& seconds) {
     seconds[phase] += omp_get_wtime() - start;
   };
   bool finite = true;
-  timed(kPredict, [&] { predict(m.nodes, m.prescribed_velocities, t, dt); });
+  const int dofs = m.dry ? 2 : 4;
+  timed(kPredict, [&] { predict(m.nodes, m.prescribed_velocities, t, dt, dofs); });
   timed(kMove, [&] { move(m.nodes, m.points, m.shape); });
-  timed(kDeform, [&] { deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w); });
-  timed(kPorePressure, [&] {
-    update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
-                         m.grain_bulk_modulus);
-  });
+  timed(kDeform, [&] { deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w, !m.dry); });
+  if (!m.dry) {  // dry: p stays 0 and lump_masses updates the porosity
+    timed(kPorePressure, [&] {
+      update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
+                           m.grain_bulk_modulus);
+    });
+  }
   timed(kReconnect, [&] { reconnect(m); });
   timed(kLumpMasses, [&] { lump_masses(m); });
   timed(kEffectiveStress, [&] { effective_stress(m); });
   timed(kAccelerations, [&] { finite = accelerations(m, t + dt, dt); });
-  timed(kCorrect, [&] { correct(m.nodes, dt); });
+  timed(kCorrect, [&] { correct(m.nodes, dt, dofs); });
   m.time = t + dt;
   ++m.step;
   return finite;

@@ -29,19 +29,23 @@ inline constexpr std::array<const char*, kPhaseCount> kPhaseNames = {
 using PhaseSeconds = std::array<double, kPhaseCount>;
 
 // 1. Newmark predictor (gamma = 1/2, beta = 0) for u and w; prescribed components follow
-//    their velocity. Writes u, w, their increments and predicted velocities.
-void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, double t, double dt);
+//    their velocity. Writes u, w, their increments and predicted velocities (u only when
+//    dof_count is 2: dry single-phase runs).
+void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, double t, double dt,
+             int dof_count = 4);
 // 2. Nodes move by their increment; points by the interpolated increment (old shape functions).
 void move(Nodes& nodes, Points& points, const ShapeTable& shape);
-// 3. F <- (I + sum du_a (x) grad N_a) F, J, volume; increments of ln J and div w.
+// 3. F <- (I + sum du_a (x) grad N_a) F, J, volume; increments of ln J and div w (div w is
+//    left untouched when with_water is false: dry single-phase runs).
 void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& delta_ln_J,
-            Array& delta_div_w);
+            Array& delta_div_w, bool with_water = true);
 // 4. Porosity n = 1 - (1 - n0)/J and pore pressure dp = -Q(n) (d ln J + d div w).
 void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& delta_div_w,
                           double water_bulk, double grain_bulk);
 // 5. Neighbours within the support radius and LME functions at the new positions.
 void reconnect(Model& m);
-// 6. Mixture density and the four lumped nodal quantities of §6.4.
+// 6. Mixture density and the four lumped nodal quantities of §6.4; in a dry run the porosity
+//    n = 1 - (1 - n0)/J, the dry density (1 - n) rho_s and the nodal mass only.
 void lump_masses(Model& m);
 // 7. Effective Cauchy stress from the material; point stress resultants for the gather.
 void effective_stress(Model& m);
@@ -49,10 +53,12 @@ void effective_stress(Model& m);
 //    at wdot_pred + drag_gamma dt wddot; prescribed components on the right-hand side.
 //    t is the time at the end of the step. Returns false if a non-finite value appeared.
 bool accelerations(Model& m, double t, double dt);
-// 9. Newmark corrector.
-void correct(Nodes& nodes, double dt);
+// 9. Newmark corrector (u only when dof_count is 2).
+void correct(Nodes& nodes, double dt, int dof_count = 4);
 
 // One whole step from m.time to m.time + dt; adds the seconds of each phase to `seconds`.
+// A dry model (m.dry) skips all w work: no w predictor/corrector, no div w, no pore pressure
+// phase, no water masses or drag, and a scalar solve per node and direction.
 // Returns false if a non-finite value appeared.
 bool explicit_step(Model& m, double dt, PhaseSeconds& seconds);
 

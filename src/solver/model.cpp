@@ -50,8 +50,9 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   p.volume = p.volume0 = mesh.point_volume;
   p.porosity.assign(np, scene.soil.porosity);
   p.porosity0 = p.porosity;
-  p.density.assign(
-      np, mixture_density(scene.soil.porosity, scene.water.density, scene.soil.solid_density));
+  const double water_density = scene.has_water ? scene.water.density : 0.0;  // dry: no water
+  p.density.assign(np,
+                   mixture_density(scene.soil.porosity, water_density, scene.soil.solid_density));
   p.permeability.assign(np, scene.water.permeability);
   p.pore_pressure.assign(np, scene.initial_pore_pressure);
   p.pore_pressure0 = p.pore_pressure;
@@ -66,7 +67,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
                              radius, scene.lme.skin * radius);
 
   m.material = make_material(scene.soil);
-  m.water_density = scene.water.density;
+  m.dry = !scene.has_water;
+  m.water_density = water_density;
   m.solid_density = scene.soil.solid_density;
   m.water_bulk_modulus = scene.water.bulk_modulus;
   m.grain_bulk_modulus = scene.soil.grain_bulk_modulus;

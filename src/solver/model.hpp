@@ -41,6 +41,9 @@ struct Model {
   NeighbourSearch search{NeighbourSearch::Method::cell_list, 1.0, 0.1};
 
   Material material;
+  // Dry single-phase scene (no "water" block): only u is integrated, no drag, p = 0, and the
+  // point mass is the dry mass (1 - n) rho_s V (water_density is 0).
+  bool dry = false;
   double water_density = 1000.0, solid_density = 0.0;
   double water_bulk_modulus = 0.0, grain_bulk_modulus = 1e34;
   std::array<double, 2> gravity{0.0, 0.0};

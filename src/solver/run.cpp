@@ -13,8 +13,10 @@
 #include <sstream>
 
 #include "io/vtu_writer.hpp"
+#include "physics/dynamic_regime.hpp"
 #include "physics/mixture.hpp"
 #include "solver/critical_dt.hpp"
+#include "solver/drainage_path.hpp"
 #include "solver/energy.hpp"
 #include "solver/explicit_step.hpp"
 
@@ -411,9 +413,46 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   return result;
 }
 
+std::string dynamic_regime_report(const Scene& scene, const Derived& d, double drainage_length) {
+  std::ostringstream out;
+  char buffer[512];
+  out << "Dynamic regime (Zienkiewicz, Chang & Bettess 1980; reference validation.md §2.1)\n";
+  const LoadingRate rate = loading_rate(scene);
+  std::snprintf(buffer, sizeof buffer,
+                "  omega: the fastest loading, %s\n"
+                "    (2 pi f for a harmonic load, 1 / duration for a ramp or half-cosine,\n"
+                "     1 / time.end for a step)\n"
+                "  H: the longest drainage path, the largest distance from a node to the nearest\n"
+                "    drained boundary (a boundary whose normal w component is free)\n",
+                rate.source.c_str());
+  out << buffer;
+  auto line = [&](const char* label, double value, const char* unit) {
+    std::snprintf(buffer, sizeof buffer, "  %-44s %14.6g %s\n", label, value, unit);
+    out << buffer;
+  };
+  line("omega", rate.omega, "rad/s");
+  if (!std::isfinite(drainage_length)) {
+    out << "  H: no drained boundary (all boundaries impervious): undrained, no zone\n";
+    return out.str();
+  }
+  line("H", drainage_length, "m");
+  const DynamicRegime r = dynamic_regime(d, scene.water, rate.omega, drainage_length);
+  line("Pi1 = k rho V_c^2 / (rho_w g omega H^2)", r.pi1, "");
+  line("Pi2 = omega^2 H^2 / V_c^2", r.pi2, "");
+  line("Pi1 Pi2", r.pi1 * r.pi2, "");
+  std::snprintf(buffer, sizeof buffer,
+                "  zone %s\n"
+                "    thresholds: III if Pi2 >= %g and Pi1 >= %g; I if Pi2 < %g and\n"
+                "    Pi1 Pi2 < %g; II otherwise\n",
+                zone_name(r.zone), kZoneThreePi2, kZoneThreePi1, kZoneOnePi2, kZoneOnePi1Pi2);
+  out << buffer;
+  return out.str();
+}
+
 std::string check_report(const Scene& scene) {
   const Derived d = derive(scene);
-  Model m = prepare_model(scene);
+  Discretisation mesh;
+  Model m = prepare_model(scene, &mesh);
   initialise(m);
   CriticalTimeStep critical;
   const double dt_crit = critical.estimate(m, kFirstPowerIterations);
@@ -431,18 +470,28 @@ std::string check_report(const Scene& scene) {
   line("bulk modulus K", d.bulk_modulus, "Pa");
   line("Poisson ratio", d.poisson_ratio, "");
   line("drained constrained modulus D = lambda + 2G", d.constrained_modulus, "Pa");
-  out << "Mixture\n";
-  line("storage modulus Q", d.storage_modulus, "Pa");
-  line("undrained constrained modulus D + Q", d.undrained_modulus, "Pa");
-  line("mixture density rho", d.mixture_density, "kg/m^3");
-  line("undrained P-wave speed V_c", d.undrained_wave_speed, "m/s");
-  line("shear wave speed", d.shear_wave_speed, "m/s");
-  line("Biot fast wave speed (drag-free)", d.biot_fast_speed, "m/s");
-  line("Biot slow wave speed (drag-free)", d.biot_slow_speed, "m/s");
-  line("consolidation coefficient c_v", d.consolidation_coefficient, "m^2/s");
-  line("drag coefficient rho_w g / k", d.drag, "Pa s/m^2");
-  line("drag rate alpha", d.drag_rate, "1/s");
-  line("fully explicit drag limit 2/alpha", 2.0 / d.drag_rate, "s");
+  if (scene.has_water) {
+    out << "Mixture\n";
+    line("storage modulus Q", d.storage_modulus, "Pa");
+    line("undrained constrained modulus D + Q", d.undrained_modulus, "Pa");
+    line("mixture density rho", d.mixture_density, "kg/m^3");
+    line("undrained P-wave speed V_c", d.undrained_wave_speed, "m/s");
+    line("shear wave speed", d.shear_wave_speed, "m/s");
+    line("Biot fast wave speed (drag-free)", d.biot_fast_speed, "m/s");
+    line("Biot slow wave speed (drag-free)", d.biot_slow_speed, "m/s");
+    line("consolidation coefficient c_v", d.consolidation_coefficient, "m^2/s");
+    line("drag coefficient rho_w g / k", d.drag, "Pa s/m^2");
+    line("drag rate alpha", d.drag_rate, "1/s");
+    line("fully explicit drag limit 2/alpha", 2.0 / d.drag_rate, "s");
+    out << dynamic_regime_report(scene, d, longest_drainage_path(m, mesh));
+  } else {
+    out << "Dry skeleton (no \"water\" block): no fluid is modelled, single-phase run\n";
+    line("dry density (1 - n) rho_s", d.mixture_density, "kg/m^3");
+    line("P-wave speed sqrt(D / rho)", d.undrained_wave_speed, "m/s");
+    line("shear wave speed", d.shear_wave_speed, "m/s");
+    out << "Dynamic regime (Zienkiewicz zones)\n"
+           "  no fluid is modelled: Pi1, Pi2 and the zone do not apply\n";
+  }
   out << "Discretisation\n";
   line("nodes", static_cast<double>(m.nodes.count), "");
   line("material points", static_cast<double>(m.points.count), "");
@@ -454,7 +503,7 @@ std::string check_report(const Scene& scene) {
   line("critical dt (power iteration)", dt_crit, "s");
   line("h / V_fast", m.lme.spacing / d.biot_fast_speed, "s");
   line("dt used", dt, "s");
-  line("alpha dt", d.drag_rate * dt, "");
+  if (scene.has_water) line("alpha dt", d.drag_rate * dt, "");
   line("steps to time.end", std::ceil(scene.time.end / dt), "");
   return out.str();
 }

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "physics/mixture.hpp"
 #include "scene/scene.hpp"
 #include "solver/model.hpp"
 
@@ -40,6 +41,10 @@ Model prepare_model(const Scene& scene, Discretisation* mesh_out = nullptr);
 
 // Runs a validated scene. Writes outputs under the output directory.
 RunResult run_scene(const Scene& scene, const RunOptions& options);
+
+// The "Dynamic regime" block of `otmsoil check` for a saturated scene: omega and H (with their
+// definitions), Pi1, Pi2 and the Zienkiewicz zone with its thresholds.
+std::string dynamic_regime_report(const Scene& scene, const Derived& d, double drainage_length);
 
 // The text of `otmsoil check`: derived quantities, time step estimates, sizes.
 std::string check_report(const Scene& scene);

@@ -362,7 +362,7 @@ TEST(SceneErrors, UnknownKeys) {
 }
 
 TEST(SceneErrors, MissingRequiredKeys) {
-  for (const std::string key : {"geometry", "soil", "water", "time"}) {
+  for (const std::string key : {"geometry", "soil", "time"}) {  // "water" is optional (dry)
     json j = base();
     j.erase(key);
     expect_error_at(j, key, "missing required key");
@@ -716,4 +716,35 @@ TEST(SceneOverrides, MalformedOverrides) {
                   "soil.porosity is a number; cannot set key \"x\""));
   // The overridden value is validated like any other.
   expect_error_at(base(), "soil.porosity", "allowed 0 < porosity < 1", {"soil.porosity=2"});
+}
+
+// No "water" block: a dry single-phase scene; w conditions and pore pressures are rejected.
+TEST(SceneDry, WithoutWaterTheSceneIsDry) {
+  json j = base();
+  EXPECT_TRUE(parse(j).has_water);
+  j.erase("water");
+  const Scene s = parse(j);
+  EXPECT_FALSE(s.has_water);
+  EXPECT_FALSE(parse(base(), {"water=null"}).has_water);
+}
+
+TEST(SceneDry, RejectsWaterConditionsAndPorePressures) {
+  for (const std::string key : {"w_x", "w_y"}) {
+    json j = base();
+    j.erase("water");
+    j["boundaries"]["bottom"][key] = "fixed";
+    expect_error_at(j, "boundaries.bottom." + key,
+                    "\"fixed\" is not allowed in a dry scene (no \"water\" block); allowed keys: "
+                    "u_x, u_y");
+  }
+  json j = base();
+  j.erase("water");
+  j["boundaries"]["top"]["pore_pressure"] = 0;
+  expect_error_at(j, "boundaries.top.pore_pressure", "0 is not allowed in a dry scene");
+  j = base();
+  j.erase("water");
+  j["initial"]["pore_pressure"] = 1e5;
+  expect_error_at(j, "initial.pore_pressure", "100000 is not allowed in a dry scene");
+  j["initial"]["pore_pressure"] = 0;  // 0 is the dry state itself
+  EXPECT_FALSE(parse(j).has_water);
 }

@@ -1,0 +1,48 @@
+// Zienkiewicz, Chang & Bettess (1980) dimensionless groups of a saturated scene and the zone
+// they fall in (reference validation.md §2.1): which approximation of the Biot equations the
+// loading needs. `otmsoil check` prints them.
+#pragma once
+
+#include <string>
+
+#include "physics/mixture.hpp"
+#include "scene/scene.hpp"
+
+namespace otm {
+
+// Working thresholds of §2.1 (ZCB's chart is qualitative):
+//   zone III (full u-w dynamics needed) if Pi2 >= 0.1 and Pi1 >= 1;
+//   zone I (consolidation: inertia negligible) if Pi2 < 1e-2 and Pi1 Pi2 < 1e-2;
+//   zone II (u-p adequate: the relative fluid acceleration negligible) otherwise.
+inline constexpr double kZoneThreePi2 = 0.1, kZoneThreePi1 = 1.0;
+inline constexpr double kZoneOnePi2 = 1e-2, kZoneOnePi1Pi2 = 1e-2;
+
+enum class ZienkiewiczZone { consolidation = 1, u_p_adequate = 2, full_dynamics = 3 };
+
+// Pi1 = k_hyd rho V_c^2 / (rho_w g omega H^2) = k_hyd (D + Q) / (rho_w g omega H^2).
+double zcb_pi1(double hydraulic_conductivity, double water_density, double undrained_modulus,
+               double omega, double drainage_length);
+// Pi2 = omega^2 H^2 / V_c^2.
+double zcb_pi2(double omega, double drainage_length, double undrained_wave_speed);
+ZienkiewiczZone zienkiewicz_zone(double pi1, double pi2);
+// "I (consolidation)", "II (u-p adequate)", "III (full dynamics needed)".
+const char* zone_name(ZienkiewiczZone zone);
+
+// The loading's circular frequency omega [rad/s]: 2 pi f for a harmonic time function,
+// 1 / duration for a ramp or half-cosine, 1 / time.end for a constant (step) one; the largest
+// over the loads, prescribed velocities and base acceleration (the fastest loading governs),
+// or 1 / time.end if nothing is loaded. `source` says which time function gave it.
+struct LoadingRate {
+  double omega = 0.0;
+  std::string source;
+};
+LoadingRate loading_rate(const Scene& scene);
+
+struct DynamicRegime {
+  double omega = 0.0, drainage_length = 0.0, pi1 = 0.0, pi2 = 0.0;
+  ZienkiewiczZone zone = ZienkiewiczZone::consolidation;
+};
+DynamicRegime dynamic_regime(const Derived& d, const WaterSpec& water, double omega,
+                             double drainage_length);
+
+}  // namespace otm
