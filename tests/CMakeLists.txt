@@ -27,3 +27,9 @@ set(OTMSOIL_PVD_DIR ${CMAKE_BINARY_DIR}/test_output/pvd)
 add_test(NAME Output.PvdOpensWithVtkReader
          COMMAND sh -c "rm -rf '${OTMSOIL_PVD_DIR}' && '$<TARGET_FILE:otmsoil>' run '${PROJECT_SOURCE_DIR}/input/default.json' --out '${OTMSOIL_PVD_DIR}' --set time.end=0.2 && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/validation/read_pvd.py' '${OTMSOIL_PVD_DIR}/points.pvd' '${OTMSOIL_PVD_DIR}/nodes.pvd'")
 set_tests_properties(Output.PvdOpensWithVtkReader PROPERTIES LABELS physics ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The large-strain oracles (reference §3.1 table, §3.2 values, ramp superposition) reproduce
+# the reference numbers.
+add_test(NAME Validation.LargeStrainOracleSelfTest
+         COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/validation/large_strain.py" --self-test)
+set_tests_properties(Validation.LargeStrainOracleSelfTest PROPERTIES LABELS unit)

@@ -705,7 +705,8 @@ void parse_elastic_constants(Obj& o, SoilSpec& s) {
 SoilSpec parse_soil(const json& j, const Loc& loc) {
   using M = SoilSpec::Model;
   static const EnumTable<M> kModels = {{"hencky", M::hencky},
-                                       {"neo_hookean_compaction", M::neo_hookean_compaction}};
+                                       {"neo_hookean_compaction", M::neo_hookean_compaction},
+                                       {"hencky_cauchy", M::hencky_cauchy}};
   Obj o(j, loc,
         {"model", "young_modulus", "poisson_ratio", "bulk_modulus", "shear_modulus", "lame_lambda",
          "solid_density", "porosity", "grain_bulk_modulus"});
@@ -720,12 +721,37 @@ SoilSpec parse_soil(const json& j, const Loc& loc) {
   return s;
 }
 
+PermeabilityLaw parse_permeability_law(const json& j, const Loc& loc) {
+  using T = PermeabilityLaw::Type;
+  static const EnumTable<T> kTypes = {{"constant", T::constant},
+                                      {"power_of_J", T::power_of_J},
+                                      {"kozeny_carman", T::kozeny_carman}};
+  PermeabilityLaw law;
+  law.type = peek_enum(j, loc, "type", kTypes);
+  const std::string variant = "for type " + j.at("type").dump();
+  if (law.type == T::power_of_J) {
+    Obj o(j, loc, {"type", "exponent"}, variant);
+    o.get("type");
+    law.exponent = o.number("exponent");
+    if (!(law.exponent >= 0.0 && law.exponent <= 10.0))
+      o.at("exponent").fail(fmt(law.exponent) + " is out of range; allowed 0 <= exponent <= 10");
+    o.finish();
+  } else {
+    Obj o(j, loc, {"type"}, variant);
+    o.get("type");
+    o.finish();
+  }
+  return law;
+}
+
 WaterSpec parse_water(const json& j, const Loc& loc) {
-  Obj o(j, loc, {"bulk_modulus", "density", "permeability"});
+  Obj o(j, loc, {"bulk_modulus", "density", "permeability", "permeability_law"});
   WaterSpec w;
   w.bulk_modulus = o.positive("bulk_modulus");
   w.density = o.positive_or("density", w.density);
   w.permeability = o.positive("permeability");
+  if (const json* v = o.find("permeability_law"))
+    w.permeability_law = parse_permeability_law(*v, o.at("permeability_law"));
   o.finish();
   return w;
 }

@@ -32,7 +32,7 @@ struct GeometrySpec {
 };
 
 struct SoilSpec {
-  enum class Model { hencky, neo_hookean_compaction };
+  enum class Model { hencky, neo_hookean_compaction, hencky_cauchy };
   Model model = Model::hencky;
   double lame_lambda = 0.0;          // [Pa]
   double shear_modulus = 0.0;        // G [Pa]
@@ -41,10 +41,19 @@ struct SoilSpec {
   double grain_bulk_modulus = 1e34;  // K_s [Pa]; enters Q only (Biot coefficient 1)
 };
 
+// How the hydraulic conductivity of a point follows its deformation (updated every step):
+// constant k0, k0 J^exponent, or Kozeny-Carman k0 [n^3/(1-n)^2] / [n0^3/(1-n0)^2].
+struct PermeabilityLaw {
+  enum class Type { constant, power_of_J, kozeny_carman };
+  Type type = Type::constant;
+  double exponent = 0.0;  // power_of_J: m in k = k0 J^m
+};
+
 struct WaterSpec {
   double bulk_modulus = 0.0;  // K_w [Pa]
   double density = 1000.0;    // rho_w [kg/m^3]
-  double permeability = 0.0;  // hydraulic conductivity k [m/s]; drag = rho_w g / k
+  double permeability = 0.0;  // hydraulic conductivity k [m/s] (k0 at J = 1); drag = rho_w g / k
+  PermeabilityLaw permeability_law;
 };
 
 // One degree of freedom of a boundary: free, fixed, or moved at a prescribed velocity.

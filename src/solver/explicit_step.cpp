@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "physics/mixture.hpp"
+#include "physics/permeability.hpp"
 
 namespace otm {
 
@@ -106,6 +107,15 @@ void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& 
     const double Q = storage_modulus(n, water_bulk, grain_bulk);
     points.pore_pressure[p] -= Q * (delta_ln_J[p] + delta_div_w[p]);
     points.div_w[p] += delta_div_w[p];
+  }
+}
+
+void update_permeability(Points& points, const PermeabilityLaw& law, double k0) {
+  if (law.type == PermeabilityLaw::Type::constant) return;
+  const long np = static_cast<long>(points.count);
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p) {
+    points.permeability[p] = hydraulic_conductivity(law, k0, points.porosity0[p], points.J[p]);
   }
 }
 
@@ -296,6 +306,7 @@ bool explicit_step(Model& m, double dt, PhaseSeconds& seconds) {
   timed(kPorePressure, [&] {
     update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
                          m.grain_bulk_modulus);
+    update_permeability(m.points, m.permeability_law, m.permeability0);
   });
   timed(kReconnect, [&] { reconnect(m); });
   timed(kLumpMasses, [&] { lump_masses(m); });

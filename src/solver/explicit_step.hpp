@@ -39,6 +39,8 @@ void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& 
 // 4. Porosity n = 1 - (1 - n0)/J and pore pressure dp = -Q(n) (d ln J + d div w).
 void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& delta_div_w,
                           double water_bulk, double grain_bulk);
+//    With a deformation-dependent permeability law, k of every point from its new J.
+void update_permeability(Points& points, const PermeabilityLaw& law, double k0);
 // 5. Neighbours within the support radius and LME functions at the new positions.
 void reconnect(Model& m);
 // 6. Mixture density and the four lumped nodal quantities of §6.4.

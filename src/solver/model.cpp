@@ -12,6 +12,8 @@ Material make_material(const SoilSpec& soil) {
       return Hencky{soil.lame_lambda, soil.shear_modulus};
     case SoilSpec::Model::neo_hookean_compaction:
       return NeoHookeanCompaction{soil.lame_lambda, soil.shear_modulus, soil.porosity};
+    case SoilSpec::Model::hencky_cauchy:
+      return HenckyCauchy{soil.lame_lambda, soil.shear_modulus};
   }
   return Hencky{soil.lame_lambda, soil.shear_modulus};
 }
@@ -73,6 +75,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.gravity = scene.gravity;
   m.base_acceleration = scene.base_acceleration;
   m.drag_gamma = drag_gamma(scene.solver.drag);
+  m.permeability_law = scene.water.permeability_law;
+  m.permeability0 = scene.water.permeability;
 
   for (const auto& [name, bc] : scene.boundaries) {
     const BoundaryMesh& boundary = mesh.boundaries.at(name);

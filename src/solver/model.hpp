@@ -47,6 +47,9 @@ struct Model {
   std::optional<BaseAccelerationSpec> base_acceleration;
   double drag_gamma = 0.5;  // drag at wdot_pred + drag_gamma dt wddot (reference §6.3)
 
+  PermeabilityLaw permeability_law;  // k of each point from its J (updated in phase 4)
+  double permeability0 = 0.0;        // k0: the scene's water.permeability [m/s]
+
   std::vector<PrescribedVelocity> prescribed_velocities;
   std::vector<TractionLoad> loads;
   std::vector<PorePressureBoundary> pore_pressure_boundaries;

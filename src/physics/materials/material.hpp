@@ -6,11 +6,12 @@
 #include <variant>
 
 #include "physics/materials/hencky.hpp"
+#include "physics/materials/hencky_cauchy.hpp"
 #include "physics/materials/neo_hookean_compaction.hpp"
 
 namespace otm {
 
-using Material = std::variant<Hencky, NeoHookeanCompaction>;
+using Material = std::variant<Hencky, NeoHookeanCompaction, HenckyCauchy>;
 
 inline SymTensor kirchhoff_stress(const Material& m, const Tensor2& F) {
   return std::visit([&](const auto& model) { return model.kirchhoff_stress(F); }, m);

@@ -1,0 +1,188 @@
+// Large-strain consolidation with the seed's parameters (reference validation.md §3.1):
+// input/large_strain_consolidation.json (neo-Hookean with compaction point, q = 10 MPa, H = 1 m)
+// at h = 0.1 m, two cells wide, run to t = 0.3 s (the load is on after 0.05 s, the column is
+// consolidated within milliseconds, the rest lets the drag damp the skeleton's ringing).
+// The final state is the exact oedometric equilibrium, independent of the permeability.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "physics/materials/neo_hookean_compaction.hpp"
+#include "physics_util.hpp"
+
+using namespace otm;
+
+namespace {
+
+// Oedometric stretch with Cauchy sigma_zz = -q (bisection; sigma_zz increases with lambda_z).
+double oedometric_stretch(const NeoHookeanCompaction& m, double q) {
+  double lo = 1.0 - m.porosity0 + 1e-12, hi = 1.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (m.kirchhoff_stress({1, 0, 0, mid}).yy / mid < -q ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+TEST(LargeStrainConsolidation, SeedColumnReachesExactFinalEquilibrium) {
+  const Scene scene = load_scene(test::source_path("input/large_strain_consolidation.json"),
+                                 {"geometry.spacing=0.1", "geometry.width=0.2", "output.vtu=false",
+                                  "output.probes=null", "time.end=0.3"});
+  const NeoHookeanCompaction material{scene.soil.lame_lambda, scene.soil.shear_modulus,
+                                      scene.soil.porosity};
+  const double H = scene.geometry.height, q = 1e7, n0 = scene.soil.porosity;
+  const double stretch = oedometric_stretch(material, q);
+  ASSERT_NEAR(stretch, 0.839447, 1e-6);  // the §3.1 table
+  const double s_ref = H * (1.0 - stretch);
+  const double sxx_ref = material.kirchhoff_stress({1, 0, 0, stretch}).xx / stretch;
+  const double n_ref = 1.0 - (1.0 - n0) / stretch;
+
+  double smallest_J = 1.0, settlement = 0.0, worst_sxx = 0.0, worst_n = 0.0, worst_p = 0.0;
+  auto observer = [&](const Model& m) {
+    for (std::size_t p = 0; p < m.points.count; ++p)
+      smallest_J = std::min(smallest_J, m.points.J[p]);
+    if (m.time < scene.time.end * (1.0 - 1e-12)) return;
+    settlement = 0.0;
+    int top = 0;
+    for (std::size_t a = 0; a < m.nodes.count; ++a) {
+      if (m.nodes.y0[a] > H - 1e-9) settlement -= m.nodes.uy[a], ++top;
+    }
+    settlement /= top;
+    for (std::size_t p = 0; p < m.points.count; ++p) {
+      const double total_xx = m.points.sxx[p] - m.points.pore_pressure[p];
+      worst_sxx = std::max(worst_sxx, std::abs(total_xx / sxx_ref - 1.0));
+      worst_n = std::max(worst_n, std::abs(m.points.porosity[p] - n_ref));
+      worst_p = std::max(worst_p, std::abs(m.points.pore_pressure[p]) / q);
+    }
+  };
+  const RunResult r = test::run_quiet(scene, test::temp_dir("large_strain"), observer);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  const double settlement_error = std::abs(settlement / s_ref - 1.0);
+  std::printf(
+      "Large strain q = 10 MPa: s = %.6f H (ref %.6f, error %.2e), max |sigma_xx / ref - 1| = "
+      "%.2e, max |n - n_ref| = %.2e, max |p| / q = %.2e, min J = %.4f\n",
+      settlement / H, s_ref / H, settlement_error, worst_sxx, worst_n, worst_p, smallest_J);
+  EXPECT_LE(settlement_error, 0.005);
+  EXPECT_LE(worst_sxx, 0.01);  // total lateral Cauchy stress sigma'_xx - p
+  EXPECT_LE(worst_n, 0.002);
+  EXPECT_LE(worst_p, 0.01);
+  EXPECT_GT(smallest_J, 1.0 - n0);  // never beyond the compaction point
+  // The small-strain answer q H / D = 0.2326 H is far off: the run must not be near it.
+  EXPECT_GT(std::abs(settlement - q * H / 43e6), 0.05 * H);
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double terzaghi_pressure(double zeta, double Tv) {  // Phi, zeta from the drained top
+  if (Tv <= 0.0) return zeta > 0.0 ? 1.0 : 0.0;
+  double sum = 0.0;
+  for (int m = 0; m < 2000; ++m) {
+    const double M = (2 * m + 1) * kPi / 2;
+    sum += 2.0 / M * std::sin(M * zeta) * std::exp(-M * M * Tv);
+    if (M * M * Tv > 40) break;
+  }
+  return sum;
+}
+
+double terzaghi_degree(double Tv) {
+  if (Tv <= 0.0) return 0.0;
+  double sum = 0.0;
+  for (int m = 0; m < 2000; ++m) {
+    const double M = (2 * m + 1) * kPi / 2;
+    sum += 2.0 / (M * M) * std::exp(-M * M * Tv);
+    if (M * M * Tv > 40) break;
+  }
+  return 1.0 - sum;
+}
+
+// Reference §3.2 under q(t) = q half_cosine(t, t_r): r = J obeys a linear diffusion equation,
+// so the ramp is superposed exactly, r = 1 + sum dr_top(t') [1 - Phi(zeta, T - T')].
+struct XieLeo {
+  double q, mv, cv, H, ramp;
+  double load(double t) const { return t < ramp ? q * 0.5 * (1.0 - std::cos(kPi * t / ramp)) : q; }
+  template <class F>
+  double superpose(double t, F&& response) const {
+    const int samples = 200;
+    const double end = std::min(t, ramp), dt = end / samples;
+    double sum = 0.0;
+    for (int i = 0; i < samples; ++i) {
+      const double a = i * dt, b = a + dt;
+      const double dr = std::exp(-mv * load(b)) - std::exp(-mv * load(a));
+      sum += dr * response(cv * (t - 0.5 * (a + b)) / (H * H));
+    }
+    return sum;
+  }
+  double pressure(double zeta, double t) const {  // excess pore pressure [Pa]
+    const double r =
+        1.0 + superpose(t, [&](double Tv) { return 1.0 - terzaghi_pressure(zeta, Tv); });
+    return load(t) + std::log(r) / mv;
+  }
+  double settlement(double t) const {
+    return -H * superpose(t, [](double Tv) { return terzaghi_degree(Tv); });
+  }
+};
+
+}  // namespace
+
+TEST(LargeStrainConsolidation, OracleReproducesReferenceValues) {
+  // Step load (ramp 1e-6 of the consolidation time): §3.2 values at T_v = 0.1, m_v q = 1.
+  const double D = 43e6, cv = 2e-3 * D / 9810.0;
+  const XieLeo step{D, 1.0 / D, cv, 1.0, 1e-7};
+  const double t = 0.1 / cv + 0.5e-7;
+  EXPECT_NEAR(step.pressure(0.25, t) / D, 0.547044, 1e-4);
+  EXPECT_NEAR(step.pressure(0.5, t) / D, 0.817158, 1e-4);
+  EXPECT_NEAR(step.pressure(1.0, t) / D, 0.967430, 1e-4);
+  EXPECT_NEAR(step.settlement(t), (1.0 - std::exp(-1.0)) * terzaghi_degree(0.1), 1e-4);
+}
+
+// The transient finite-strain oracle of §3.2 with input/large_strain_transient.json (hencky_cauchy,
+// k = k0 J^2, k0 = 2e-3 m/s, K_w = 100 D, 41 nodes over H = 1 m, two cells wide) at m_v q = 0.1.
+// (At m_v q = 1, the value the reference tabulates, the run is unstable in the current solver; see
+// the scene's comment.) The tolerances separate the large-strain answer from the small-strain
+// one (settlement q H / D U: 0.047 s_inf off at T_v = 1) and from constant k (0.04 s_inf at
+// T_v = 0.5). K_w = 100 D changes the result by about 1% (storage n0 / K_w = 0.0075 m_v).
+TEST(LargeStrainConsolidation, TransientMatchesFiniteStrainSolution) {
+  const double D = 43e6, q = 0.1 * D, H = 1.0;
+  const Scene scene =
+      load_scene(test::source_path("input/large_strain_transient.json"),
+                 {"geometry.width=0.05", "output.vtu=false", "output.probes=null",
+                  "loads.0.traction=[0," + std::to_string(-q) + "]", "time.end=0.125"});
+  const double k0 = scene.water.permeability, ramp = scene.loads.at(0).time_function.duration;
+  const XieLeo ref{q, 1.0 / D, k0 * D / 9810.0, H, ramp};
+  const double s_inf = H * (1.0 - std::exp(-0.1));
+  const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
+  std::vector<double> pressure_error(Tv.size(), -1.0), settlement_error(Tv.size(), -1.0);
+  std::size_t next = 0;
+  auto observer = [&](const Model& m) {
+    if (next >= Tv.size() || m.time < ramp / 2 + Tv[next] * H * H / ref.cv) return;
+    double worst = 0.0;
+    for (std::size_t p = 0; p < m.points.count; ++p) {
+      const double zeta = (H - m.points.y0[p]) / H;
+      worst = std::max(worst, std::abs(m.points.pore_pressure[p] - ref.pressure(zeta, m.time)) / q);
+    }
+    double settlement = 0.0;
+    int top = 0;
+    for (std::size_t a = 0; a < m.nodes.count; ++a) {
+      if (m.nodes.y0[a] > H - 1e-9) settlement -= m.nodes.uy[a], ++top;
+    }
+    pressure_error[next] = worst;
+    settlement_error[next] = std::abs(settlement / top - ref.settlement(m.time)) / s_inf;
+    ++next;
+  };
+  const RunResult r = test::run_quiet(scene, test::temp_dir("large_strain_transient"), observer);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  ASSERT_EQ(next, Tv.size());
+  for (std::size_t i = 0; i < Tv.size(); ++i) {
+    std::printf(
+        "Xie-Leo m_v q = 0.1, T_v = %.1f: max |p - p_ref| / q = %.4f, |s - s_ref| / s_inf = %.4f\n",
+        Tv[i], pressure_error[i], settlement_error[i]);
+    EXPECT_LE(pressure_error[i], 0.03) << "T_v = " << Tv[i];
+    EXPECT_LE(settlement_error[i], 0.02) << "T_v = " << Tv[i];
+  }
+}
