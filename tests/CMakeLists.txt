@@ -33,3 +33,9 @@ set_tests_properties(Output.PvdOpensWithVtkReader PROPERTIES LABELS physics ENVI
 add_test(NAME Validation.ZcbOracleSelfTest
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/zcb.py --self-test)
 set_tests_properties(Validation.ZcbOracleSelfTest PROPERTIES LABELS unit)
+
+# The large-strain oracles (reference §3.1 table, §3.2 values, ramp superposition) reproduce
+# the reference numbers.
+add_test(NAME Validation.LargeStrainOracleSelfTest
+         COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/validation/large_strain.py" --self-test)
+set_tests_properties(Validation.LargeStrainOracleSelfTest PROPERTIES LABELS unit)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "physics/mixture.hpp"
+#include "physics/permeability.hpp"
 
 namespace otm {
 
@@ -144,6 +145,15 @@ void update_pore_pressure_nodal(Model& m) {
       dp += s.N[e] * m.node_pressure_increment[s.node[e]];
     }
     points.pore_pressure[p] += dp;
+  }
+}
+
+void update_permeability(Points& points, const PermeabilityLaw& law, double k0) {
+  if (law.type == PermeabilityLaw::Type::constant) return;
+  const long np = static_cast<long>(points.count);
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p) {
+    points.permeability[p] = hydraulic_conductivity(law, k0, points.porosity0[p], points.J[p]);
   }
 }
 
@@ -417,6 +427,7 @@ bool explicit_step(Model& m, double dt, PhaseSeconds& seconds) {
         update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
                              m.grain_bulk_modulus);
       }
+      update_permeability(m.points, m.permeability_law, m.permeability0);
     });
   }
   timed(kReconnect, [&] { reconnect(m); });

@@ -47,6 +47,8 @@ void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& 
 //    and interpolated back, dp_p = sum N_a dp_a (a nodal average of the volumetric response
 //    that removes the checkerboard mode of equal-order u-w near the undrained limit).
 void update_pore_pressure_nodal(Model& m);
+//    With a deformation-dependent permeability law, k of every point from its new J.
+void update_permeability(Points& points, const PermeabilityLaw& law, double k0);
 // 5. Neighbours within the support radius and LME functions at the new positions.
 void reconnect(Model& m);
 // 6. Mixture density and the four lumped nodal quantities of §6.4; in a dry run the porosity

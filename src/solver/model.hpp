@@ -51,6 +51,9 @@ struct Model {
   double drag_gamma = 0.5;  // drag at wdot_pred + drag_gamma dt wddot (reference §6.3)
   bool nodal_pressure_smoothing = false;  // solver.pressure_smoothing = "nodal"
 
+  PermeabilityLaw permeability_law;  // k of each point from its J (updated in phase 4)
+  double permeability0 = 0.0;        // k0: the scene's water.permeability [m/s]
+
   std::vector<PrescribedVelocity> prescribed_velocities;
   std::vector<TractionLoad> loads;
   std::vector<PorePressureBoundary> pore_pressure_boundaries;
