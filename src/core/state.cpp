@@ -62,12 +62,16 @@ void Points::resize(std::size_t n) {
                    &sxy,
                    &div_w,
                    &lambda_x,
-                   &lambda_y}) {
+                   &lambda_y,
+                   &be_xy,
+                   &cohesion,
+                   &plastic_strain,
+                   &dFxy,
+                   &dFyx}) {
     a->assign(n, 0.0);
   }
-  Fxx.assign(n, 1.0);
-  Fyy.assign(n, 1.0);
-  J.assign(n, 1.0);
+  for (Array* a : {&Fxx, &Fyy, &J, &be_xx, &be_yy, &be_zz, &dFxx, &dFyy}) a->assign(n, 1.0);
+  return_mode.assign(n, 0);
 }
 
 }  // namespace otm

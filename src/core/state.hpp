@@ -65,6 +65,17 @@ struct Points {
   Array div_w;               // accumulated div w (log measure), for output
   Array lambda_x, lambda_y;  // LME Lagrange multipliers (warm start) [1/m]
 
+  // State of the state-based skeleton models (Hencky, Drucker-Prager; seed slide
+  // "Elasto-plastic"): elastic left Cauchy-Green tensor b^e (plane strain, b_zz kept), current
+  // cohesion c [Pa] and equivalent plastic strain. Initially b^e = I, c = c0, 0.
+  Array be_xx, be_yy, be_zz, be_xy;
+  Array cohesion;
+  Array plastic_strain;
+  std::vector<std::int8_t> return_mode;  // otm::ReturnMode of the last update (0: elastic)
+  // Incremental deformation gradient of the current step, composed by phase 3 (deform) and
+  // consumed (reset to I) by phase 7 (effective_stress).
+  Array dFxx, dFxy, dFyx, dFyy;
+
   void resize(std::size_t n);
 };
 

@@ -702,13 +702,25 @@ void parse_elastic_constants(Obj& o, SoilSpec& s) {
   s.shear_modulus = mu;
 }
 
+// An angle given in degrees, returned in radians.
+double degrees(double value) {
+  return value * std::acos(-1.0) / 180.0;
+}
+
 SoilSpec parse_soil(const json& j, const Loc& loc) {
   using M = SoilSpec::Model;
   static const EnumTable<M> kModels = {{"hencky", M::hencky},
-                                       {"neo_hookean_compaction", M::neo_hookean_compaction}};
-  Obj o(j, loc,
-        {"model", "young_modulus", "poisson_ratio", "bulk_modulus", "shear_modulus", "lame_lambda",
-         "solid_density", "porosity", "grain_bulk_modulus"});
+                                       {"neo_hookean_compaction", M::neo_hookean_compaction},
+                                       {"drucker_prager", M::drucker_prager}};
+  const M model = peek_enum(j, loc, "model", kModels);
+  std::vector<std::string> keys = {"model",         "young_modulus", "poisson_ratio",
+                                   "bulk_modulus",  "shear_modulus", "lame_lambda",
+                                   "solid_density", "porosity",      "grain_bulk_modulus"};
+  if (model == M::drucker_prager) {
+    for (const char* key : {"friction_angle", "dilatancy_angle", "cohesion", "hardening", "cone"})
+      keys.emplace_back(key);
+  }
+  Obj o(j, loc, keys, model == M::drucker_prager ? "for model \"drucker_prager\"" : "");
   SoilSpec s;
   s.model = o.enumeration("model", kModels);
   parse_elastic_constants(o, s);
@@ -716,6 +728,28 @@ SoilSpec parse_soil(const json& j, const Loc& loc) {
   s.porosity = o.number("porosity");
   check_open(s.porosity, o.at("porosity"), 0.0, 1.0);
   s.grain_bulk_modulus = o.positive_or("grain_bulk_modulus", s.grain_bulk_modulus);
+  if (model == M::drucker_prager) {
+    // Reference §4.1; angles in degrees in the scene.
+    const double phi = o.number("friction_angle");
+    if (!(phi >= 0.0 && phi < 90.0))
+      o.at("friction_angle")
+          .fail(fmt(phi) + " is out of range; allowed 0 <= friction_angle < 90 (degrees)");
+    const double psi = o.number("dilatancy_angle");
+    if (!(psi > -90.0 && psi <= phi))
+      o.at("dilatancy_angle")
+          .fail(fmt(psi) + " is out of range; allowed -90 < dilatancy_angle <= friction_angle = " +
+                fmt(phi) + " (degrees)");
+    s.friction_angle = degrees(phi);
+    s.dilatancy_angle = degrees(psi);
+    s.cohesion = o.number("cohesion");
+    if (!(s.cohesion >= 0.0))
+      o.at("cohesion").fail(fmt(s.cohesion) + " is out of range; allowed cohesion >= 0 (Pa)");
+    s.hardening = o.number_or("hardening", 0.0);
+    static const EnumTable<ConeMatching> kCones = {{"outer", ConeMatching::outer},
+                                                   {"inner", ConeMatching::inner},
+                                                   {"plane_strain", ConeMatching::plane_strain}};
+    s.cone = o.enumeration_or("cone", kCones, ConeMatching::plane_strain);
+  }
   o.finish();
   return s;
 }
@@ -833,13 +867,17 @@ SolverSpec parse_solver(const json& j, const Loc& loc) {
   static const EnumTable<D> kDrag = {{"explicit", D::explicit_},
                                      {"trapezoidal", D::trapezoidal},
                                      {"backward_euler", D::backward_euler}};
-  Obj o(j, loc, {"drag", "energy_growth_limit"});
+  Obj o(j, loc, {"drag", "energy_growth_limit", "mass_damping"});
   SolverSpec s;
   s.drag = o.enumeration_or("drag", kDrag, s.drag);
   s.energy_growth_limit = o.number_or("energy_growth_limit", s.energy_growth_limit);
   if (!(s.energy_growth_limit > 1.0))
     o.at("energy_growth_limit")
         .fail(fmt(s.energy_growth_limit) + " is out of range; allowed energy_growth_limit > 1");
+  s.mass_damping = o.number_or("mass_damping", s.mass_damping);
+  if (!(s.mass_damping >= 0.0))
+    o.at("mass_damping")
+        .fail(fmt(s.mass_damping) + " is out of range; allowed mass_damping >= 0 (1/s)");
   o.finish();
   return s;
 }
@@ -852,6 +890,7 @@ ProbeSpec parse_probe(const json& j, const Loc& loc, const Body& body) {
                                                    "effective_stress",
                                                    "J",
                                                    "porosity",
+                                                   "plastic_strain",
                                                    "u",
                                                    "w",
                                                    "reaction"};
@@ -919,10 +958,51 @@ OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double 
   return out;
 }
 
+// "initial_state": {"type": "geostatic", ...} (reference §5). Needs a state-based soil model
+// and vertical gravity, and excludes "initial".
+GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s, bool has_initial) {
+  enum class Type { geostatic };
+  static const EnumTable<Type> kTypes = {{"geostatic", Type::geostatic}};
+  peek_enum(j, loc, "type", kTypes);
+  Obj o(j, loc, {"type", "water_table", "K0", "settling"}, "for type \"geostatic\"");
+  const json& type = o.get("type");
+  if (s.soil.model == SoilSpec::Model::neo_hookean_compaction)
+    o.at("type").fail(type,
+                      "needs a state-based soil model (the stress is kept when the displacements "
+                      "are reset); soil.model \"neo_hookean_compaction\" is a total model; "
+                      "allowed soil.model \"hencky\" or \"drucker_prager\"");
+  if (!(s.gravity[0] == 0.0 && s.gravity[1] < 0.0))
+    o.at("type").fail(type, "needs vertical gravity; gravity is [" + fmt(s.gravity[0]) + ", " +
+                                fmt(s.gravity[1]) + "]; allowed gravity [0, gy] with gy < 0");
+  if (has_initial)
+    o.at("type").fail(type,
+                      "conflicts with the key \"initial\" (the geostatic stage sets the pore "
+                      "pressure); allowed only one of initial, initial_state");
+  GeostaticSpec g;
+  g.water_table = o.number("water_table");
+  g.K0 = o.optional_number("K0");
+  if (g.K0) check_positive(*g.K0, o.at("K0"));
+  const Loc sloc = o.at("settling");
+  Obj settling(o.get("settling"), sloc,
+               {"mass_damping", "velocity_tolerance", "min_time", "max_time"});
+  g.settling_damping = settling.positive("mass_damping");
+  g.velocity_tolerance = settling.positive_or("velocity_tolerance", g.velocity_tolerance);
+  g.min_time = settling.optional_number("min_time");
+  if (g.min_time) check_positive(*g.min_time, settling.at("min_time"));
+  g.max_time = settling.positive("max_time");
+  if (g.min_time && *g.min_time > g.max_time)
+    settling.at("min_time")
+        .fail(fmt(*g.min_time) +
+              " is out of range; allowed min_time <= max_time = " + fmt(g.max_time));
+  settling.finish();
+  o.finish();
+  return g;
+}
+
 Scene build_scene(const json& root, const std::string& file) {
   Obj o(root, Loc(file, "", ""),
-        {"geometry", "soil", "water", "gravity", "base_acceleration", "initial", "boundaries",
-         "loads", "time", "lme", "solver", "output"});
+        {"geometry", "soil", "water", "gravity", "base_acceleration", "initial", "initial_state",
+         "boundaries", "loads", "time", "lme", "solver", "output"});
   Scene s;
   s.file = file;
   s.name = std::filesystem::path(file).stem().string();
@@ -943,6 +1023,8 @@ Scene build_scene(const json& root, const std::string& file) {
     s.initial_pore_pressure = i.number_or("pore_pressure", 0.0);
     i.finish();
   }
+  if (const json* v = o.find("initial_state"))
+    s.geostatic = parse_initial_state(*v, o.at("initial_state"), s, o.find("initial") != nullptr);
   if (const json* v = o.find("boundaries"))
     s.boundaries = parse_boundaries(*v, o.at("boundaries"), body);
   if (const json* v = o.find("loads")) s.loads = parse_loads(*v, o.at("loads"), body);

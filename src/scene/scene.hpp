@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/materials/drucker_prager.hpp"
 #include "scene/time_function.hpp"
 
 namespace otm {
@@ -32,13 +33,18 @@ struct GeometrySpec {
 };
 
 struct SoilSpec {
-  enum class Model { hencky, neo_hookean_compaction };
+  enum class Model { hencky, neo_hookean_compaction, drucker_prager };
   Model model = Model::hencky;
   double lame_lambda = 0.0;          // [Pa]
   double shear_modulus = 0.0;        // G [Pa]
   double solid_density = 0.0;        // rho_s [kg/m^3]
   double porosity = 0.0;             // initial porosity n0 [-]
   double grain_bulk_modulus = 1e34;  // K_s [Pa]; enters Q only (Biot coefficient 1)
+  // Drucker-Prager only (reference §4.1); angles in rad after reading (degrees in the scene).
+  double friction_angle = 0.0, dilatancy_angle = 0.0;  // phi, psi [rad]
+  double cohesion = 0.0;                               // c0 [Pa]
+  double hardening = 0.0;                              // H [Pa] (< 0: softening)
+  ConeMatching cone = ConeMatching::plane_strain;
 };
 
 struct WaterSpec {
@@ -93,6 +99,17 @@ struct SolverSpec {
   enum class Drag { explicit_, trapezoidal, backward_euler };
   Drag drag = Drag::trapezoidal;
   double energy_growth_limit = 10.0;  // stability guard factor, see README "Stability"
+  double mass_damping = 0.0;          // alpha [1/s]: force -alpha M v (quasi-static phases)
+};
+
+// Geostatic initial stage (reference §5, "Decision: the initial state").
+struct GeostaticSpec {
+  double water_table = 0.0;          // elevation y of the water table [m]
+  std::optional<double> K0;          // lateral earth pressure coefficient; default from the soil
+  double settling_damping = 0.0;     // alpha of the drained settling stage [1/s]
+  double velocity_tolerance = 1e-3;  // settled when max |v| < this [m/s]
+  std::optional<double> min_time;    // settle at least this long [s]; default see README
+  double max_time = 0.0;             // give up settling after this long [s]
 };
 
 struct ProbeSpec {
@@ -118,7 +135,8 @@ struct Scene {
   WaterSpec water;
   std::array<double, 2> gravity{0.0, 0.0};  // [m/s^2]
   std::optional<BaseAccelerationSpec> base_acceleration;
-  double initial_pore_pressure = 0.0;  // p_w0 [Pa]
+  double initial_pore_pressure = 0.0;      // p_w0 [Pa]
+  std::optional<GeostaticSpec> geostatic;  // "initial_state": {"type": "geostatic", ...}
   std::map<std::string, BoundarySpec> boundaries;
   std::vector<LoadSpec> loads;
   TimeSpec time;

@@ -11,7 +11,9 @@ namespace otm {
 double EnergyBalance::relative_error() const {
   const double scale = std::max(input, kinetic + stored);
   if (!(scale > 0.0)) return 0.0;
-  return std::abs(kinetic + stored + drag_dissipation - external_work - initial) / scale;
+  return std::abs(kinetic + stored + drag_dissipation + plastic_dissipation + damping_dissipation -
+                  external_work - initial) /
+         scale;
 }
 
 double kinetic_energy(const Model& m) {
@@ -29,9 +31,10 @@ double stored_energy(const Model& m) {
   const Points& p = m.points;
   return ordered_sum(p.count, [&](std::size_t i) {
     const Tensor2 F{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]};
+    const SymTensor elastic_b{p.be_xx[i], p.be_yy[i], p.be_zz[i], p.be_xy[i]};
     const double Q = storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
     const double excess = p.pore_pressure[i] - p.pore_pressure0[i];
-    return p.volume0[i] * otm::stored_energy(m.material, F) +
+    return p.volume0[i] * otm::stored_energy(m.material, F, elastic_b) +
            p.volume[i] * excess * excess / (2.0 * Q);
   });
 }
@@ -45,6 +48,7 @@ void EnergyMonitor::start(const Model& m) {
     }
   }
   previous_drag_ = m.drag_force;
+  previous_damping_ = m.damping_force;
   update_levels(m);
   balance_.initial = balance_.kinetic + balance_.stored;
   balance_.input = balance_.initial;
@@ -66,6 +70,17 @@ void EnergyMonitor::accumulate_work(const Model& m) {
     return 0.5 * ((previous_drag_[0][a] + m.drag_force[0][a]) * n.dwx[a] +
                   (previous_drag_[1][a] + m.drag_force[1][a]) * n.dwy[a]);
   });
+  double damping = 0.0;
+  if (m.mass_damping > 0.0) {
+    damping = ordered_sum(n.count, [&](std::size_t a) {
+      double sum = 0.0;
+      for (int d = 0; d < 4; ++d)
+        sum += 0.5 * (previous_damping_[d][a] + m.damping_force[d][a]) * (*increment[d])[a];
+      return sum;
+    });
+  }
+  const double plastic =
+      ordered_sum(m.points.count, [&](std::size_t i) { return m.plastic_dissipation[i]; });
   const long nn = static_cast<long>(n.count);
   for (int d = 0; d < 4; ++d) {
     Array& previous = previous_external_[d];
@@ -73,7 +88,10 @@ void EnergyMonitor::accumulate_work(const Model& m) {
     for (long a = 0; a < nn; ++a) previous[a] = n.external_force[d][a] + n.reaction[d][a];
   }
   previous_drag_ = m.drag_force;
+  previous_damping_ = m.damping_force;
   balance_.external_work += work;
+  balance_.damping_dissipation += damping;
+  balance_.plastic_dissipation += plastic;
   balance_.drag_dissipation += dissipation;
   balance_.input += std::abs(work);
 }

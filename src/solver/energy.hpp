@@ -12,11 +12,13 @@ struct EnergyBalance {
   double kinetic = 0.0;           // 1/2 sum (m v.v + 2 m_w v.wdot + m_n wdot.wdot) [J/m]
   double stored = 0.0;            // skeleton strain energy + fluid storage (p - p0)^2 V / 2Q [J/m]
   double drag_dissipation = 0.0;  // integral of drag force . dw [J/m]
-  double external_work = 0.0;     // integral of (external + support forces) . du, dw [J/m]
-  double initial = 0.0;           // kinetic + stored at the start [J/m]
-  double input = 0.0;             // initial + sum of |work increments|: the energy budget [J/m]
+  double plastic_dissipation = 0.0;  // sum over steps and points of V0 tau : delta eps^p [J/m]
+  double damping_dissipation = 0.0;  // integral of the mass-damping force . (du, dw) [J/m]
+  double external_work = 0.0;        // integral of (external + support forces) . du, dw [J/m]
+  double initial = 0.0;              // kinetic + stored at the start [J/m]
+  double input = 0.0;                // initial + sum of |work increments|: the energy budget [J/m]
 
-  // |kinetic + stored + dissipation - work - initial| / max(budget, kinetic + stored).
+  // |kinetic + stored + dissipations - work - initial| / max(budget, kinetic + stored).
   double relative_error() const;
 };
 
@@ -34,6 +36,7 @@ class EnergyMonitor {
   EnergyBalance balance_;
   std::array<Array, 4> previous_external_;
   std::array<Array, 2> previous_drag_;
+  std::array<Array, 4> previous_damping_;
 };
 
 }  // namespace otm

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "physics/materials/elastic_state.hpp"
 #include "physics/mixture.hpp"
 
 namespace otm {
@@ -86,6 +87,13 @@ void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& 
     points.Fxy[p] = Fxy;
     points.Fyx[p] = Fyx;
     points.Fyy[p] = Fyy;
+    // The step's incremental gradient for phase 7 (composed, in case phase 7 has not run).
+    const double dxx = points.dFxx[p], dxy = points.dFxy[p], dyx = points.dFyx[p],
+                 dyy = points.dFyy[p];
+    points.dFxx[p] = fxx * dxx + fxy * dyx;
+    points.dFxy[p] = fxx * dxy + fxy * dyy;
+    points.dFyx[p] = fyx * dxx + fyy * dyx;
+    points.dFyy[p] = fyx * dxy + fyy * dyy;
     const double J = Fxx * Fyy - Fxy * Fyx;
     delta_ln_J[p] = std::log(J / points.J[p]);
     delta_div_w[p] = g.div_w;
@@ -107,6 +115,13 @@ void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& 
     points.pore_pressure[p] -= Q * (delta_ln_J[p] + delta_div_w[p]);
     points.div_w[p] += delta_div_w[p];
   }
+}
+
+void update_porosity(Points& points) {
+  const long np = static_cast<long>(points.count);
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p)
+    points.porosity[p] = porosity_from_J(points.porosity0[p], points.J[p]);
 }
 
 void reconnect(Model& m) {
@@ -146,14 +161,49 @@ void lump_masses(Model& m) {
   }
 }
 
+namespace {
+
+// Kirchhoff stress of point i: of F for the total model; for the state-based models the point
+// state advances by the step's incremental gradient, which is then consumed (reset to I), and
+// the plastic dissipation V0 tau : delta eps^p of the step is recorded.
+SymTensor point_kirchhoff_stress(Model& m, long i) {
+  Points& p = m.points;
+  if (const auto* total = std::get_if<NeoHookeanCompaction>(&m.material))
+    return kirchhoff_stress(*total, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]});
+  const Tensor2 f{p.dFxx[i], p.dFxy[i], p.dFyx[i], p.dFyy[i]};
+  PlasticState state{
+      {p.be_xx[i], p.be_yy[i], p.be_zz[i], p.be_xy[i]}, p.cohesion[i], p.plastic_strain[i]};
+  const SymTensor trial_b = push_forward_elastic_b(f, state.elastic_b);
+  ReturnMode mode = ReturnMode::elastic;
+  const SymTensor tau = advance_state(m.material, f, state, &mode);
+  p.be_xx[i] = state.elastic_b.xx;
+  p.be_yy[i] = state.elastic_b.yy;
+  p.be_zz[i] = state.elastic_b.zz;
+  p.be_xy[i] = state.elastic_b.xy;
+  p.cohesion[i] = state.cohesion;
+  p.plastic_strain[i] = state.plastic_strain;
+  p.return_mode[i] = static_cast<std::int8_t>(mode);
+  p.dFxx[i] = p.dFyy[i] = 1.0;
+  p.dFxy[i] = p.dFyx[i] = 0.0;
+  double dissipation = 0.0;
+  if (mode != ReturnMode::elastic) {
+    // delta eps^p = eps_tr - eps^e_{k+1} (coaxial, reference §7.1 step 7).
+    const SymTensor e_tr = log_strain_of_b(trial_b), e = log_strain_of_b(state.elastic_b);
+    const SymTensor plastic{e_tr.xx - e.xx, e_tr.yy - e.yy, e_tr.zz - e.zz, e_tr.xy - e.xy};
+    dissipation = p.volume0[i] * double_contraction(tau, plastic);
+  }
+  m.plastic_dissipation[i] = dissipation;
+  return tau;
+}
+
+}  // namespace
+
 void effective_stress(Model& m) {
   Points& p = m.points;
   const long np = static_cast<long>(p.count);
-  const Material& material = m.material;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < np; ++i) {
-    const Tensor2 F{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]};
-    const SymTensor tau = kirchhoff_stress(material, F);
+    const SymTensor tau = point_kirchhoff_stress(m, i);
     const double inv_J = 1.0 / p.J[i];
     p.sxx[i] = tau.xx * inv_J;
     p.syy[i] = tau.yy * inv_J;
@@ -227,6 +277,21 @@ bool accelerations(Model& m, double t, double dt) {
     n.force[kWy][a] = body_w * gy + g.wy;
   }
   boundary_forces(m, t);
+  if (m.mass_damping > 0.0) {
+    // Mass-proportional damping -alpha M v at the predicted velocities (both equations).
+    const double alpha = m.mass_damping;
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < nn; ++a) {
+      const double mass = n.mass_mixture[a], mw = n.mass_water[a], mn = n.mass_water_over_n[a];
+      const double vx = n.vx[a], vy = n.vy[a], wx = n.wvx[a], wy = n.wvy[a];
+      const double f[4] = {alpha * (mass * vx + mw * wx), alpha * (mass * vy + mw * wy),
+                           alpha * (mw * vx + mn * wx), alpha * (mw * vy + mn * wy)};
+      for (int d = 0; d < 4; ++d) {
+        m.damping_force[d][a] = f[d];
+        n.force[d][a] -= f[d];
+      }
+    }
+  }
 
   // Per node and direction: [m, m_w; m_w, m_n + g dt c] [a_u; a_w] = [f_u; f_w - c wdot_pred].
   const double gamma_drag = m.drag_gamma;
@@ -294,8 +359,12 @@ bool explicit_step(Model& m, double dt, PhaseSeconds& seconds) {
   timed(kMove, [&] { move(m.nodes, m.points, m.shape); });
   timed(kDeform, [&] { deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w); });
   timed(kPorePressure, [&] {
-    update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
-                         m.grain_bulk_modulus);
+    if (m.hold_pore_pressure) {
+      update_porosity(m.points);
+    } else {
+      update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
+                           m.grain_bulk_modulus);
+    }
   });
   timed(kReconnect, [&] { reconnect(m); });
   timed(kLumpMasses, [&] { lump_masses(m); });

@@ -33,20 +33,26 @@ using PhaseSeconds = std::array<double, kPhaseCount>;
 void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, double t, double dt);
 // 2. Nodes move by their increment; points by the interpolated increment (old shape functions).
 void move(Nodes& nodes, Points& points, const ShapeTable& shape);
-// 3. F <- (I + sum du_a (x) grad N_a) F, J, volume; increments of ln J and div w.
+// 3. F <- (I + sum du_a (x) grad N_a) F, J, volume; increments of ln J and div w; the
+//    incremental gradient Delta F is composed into Points::dF* for phase 7.
 void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& delta_ln_J,
             Array& delta_div_w);
 // 4. Porosity n = 1 - (1 - n0)/J and pore pressure dp = -Q(n) (d ln J + d div w).
 void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& delta_div_w,
                           double water_bulk, double grain_bulk);
+// 4'. Drained settling (Model::hold_pore_pressure): porosity only, pore pressure held.
+void update_porosity(Points& points);
 // 5. Neighbours within the support radius and LME functions at the new positions.
 void reconnect(Model& m);
 // 6. Mixture density and the four lumped nodal quantities of §6.4.
 void lump_masses(Model& m);
-// 7. Effective Cauchy stress from the material; point stress resultants for the gather.
+// 7. Effective Cauchy stress from the material (state-based models: the point state advances by
+//    Points::dF*, which is reset to I); point stress resultants for the gather; per-point
+//    plastic dissipation of the step.
 void effective_stress(Model& m);
 // 8. Nodal forces (gather + tractions + body forces) and the per-node 2x2 solve with the drag
-//    at wdot_pred + drag_gamma dt wddot; prescribed components on the right-hand side.
+//    at wdot_pred + drag_gamma dt wddot; prescribed components on the right-hand side; the
+//    mass damping -alpha M v at the predicted velocities if Model::mass_damping > 0.
 //    t is the time at the end of the step. Returns false if a non-finite value appeared.
 bool accelerations(Model& m, double t, double dt);
 // 9. Newmark corrector.

@@ -12,6 +12,17 @@ Material make_material(const SoilSpec& soil) {
       return Hencky{soil.lame_lambda, soil.shear_modulus};
     case SoilSpec::Model::neo_hookean_compaction:
       return NeoHookeanCompaction{soil.lame_lambda, soil.shear_modulus, soil.porosity};
+    case SoilSpec::Model::drucker_prager: {
+      DruckerPragerParameters q;
+      q.bulk_modulus = soil.lame_lambda + 2.0 * soil.shear_modulus / 3.0;
+      q.shear_modulus = soil.shear_modulus;
+      q.cohesion = soil.cohesion;
+      q.hardening = soil.hardening;
+      q.friction_angle = soil.friction_angle;
+      q.dilatancy_angle = soil.dilatancy_angle;
+      q.cone = soil.cone;
+      return DruckerPrager::from(q);
+    }
   }
   return Hencky{soil.lame_lambda, soil.shear_modulus};
 }
@@ -66,6 +77,7 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
                              radius, scene.lme.skin * radius);
 
   m.material = make_material(scene.soil);
+  if (const auto* dp = std::get_if<DruckerPrager>(&m.material)) p.cohesion.assign(np, dp->c0);
   m.water_density = scene.water.density;
   m.solid_density = scene.soil.solid_density;
   m.water_bulk_modulus = scene.water.bulk_modulus;
@@ -73,6 +85,7 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.gravity = scene.gravity;
   m.base_acceleration = scene.base_acceleration;
   m.drag_gamma = drag_gamma(scene.solver.drag);
+  m.mass_damping = scene.solver.mass_damping;
 
   for (const auto& [name, bc] : scene.boundaries) {
     const BoundaryMesh& boundary = mesh.boundaries.at(name);
@@ -101,13 +114,15 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
         {mesh.boundaries.at(load.boundary).segments, load.traction, load.time_function});
   }
 
-  for (Array* a : {&m.delta_ln_J, &m.delta_div_w, &m.point_mass, &m.point_water_mass,
-                   &m.point_water_mass_over_n, &m.point_drag, &m.total_stress_xx_V,
-                   &m.total_stress_yy_V, &m.total_stress_xy_V, &m.pore_pressure_V}) {
+  for (Array* a :
+       {&m.delta_ln_J, &m.delta_div_w, &m.point_mass, &m.point_water_mass,
+        &m.point_water_mass_over_n, &m.point_drag, &m.total_stress_xx_V, &m.total_stress_yy_V,
+        &m.total_stress_xy_V, &m.pore_pressure_V, &m.plastic_dissipation}) {
     a->assign(np, 0.0);
   }
   m.drag_force[0].assign(nn, 0.0);
   m.drag_force[1].assign(nn, 0.0);
+  for (Array& f : m.damping_force) f.assign(nn, 0.0);
   return m;
 }
 

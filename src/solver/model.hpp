@@ -45,7 +45,10 @@ struct Model {
   double water_bulk_modulus = 0.0, grain_bulk_modulus = 1e34;
   std::array<double, 2> gravity{0.0, 0.0};
   std::optional<BaseAccelerationSpec> base_acceleration;
-  double drag_gamma = 0.5;  // drag at wdot_pred + drag_gamma dt wddot (reference §6.3)
+  double drag_gamma = 0.5;    // drag at wdot_pred + drag_gamma dt wddot (reference §6.3)
+  double mass_damping = 0.0;  // alpha [1/s]: force -alpha M v at the predicted velocity
+  // Drained settling (geostatic stage): pore pressure held, only the porosity follows J.
+  bool hold_pore_pressure = false;
 
   std::vector<PrescribedVelocity> prescribed_velocities;
   std::vector<TractionLoad> loads;
@@ -56,8 +59,12 @@ struct Model {
   Array point_mass, point_water_mass, point_water_mass_over_n, point_drag;         // phase 6
   Array total_stress_xx_V, total_stress_yy_V, total_stress_xy_V, pore_pressure_V;  // phase 7
 
+  Array plastic_dissipation;  // phase 7: V0 tau : delta eps^p of the step per point [J/m]
+
   // Drag force on the relative flow (x, y) of the current step, for the energy balance.
   std::array<Array, 2> drag_force;
+  // Mass-damping force alpha M v per dof of the current step (u_x, u_y, w_x, w_y), likewise.
+  std::array<Array, 4> damping_force;
 
   double time = 0.0;
   long step = 0;

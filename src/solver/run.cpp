@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "io/vtu_writer.hpp"
@@ -17,6 +18,7 @@
 #include "solver/critical_dt.hpp"
 #include "solver/energy.hpp"
 #include "solver/explicit_step.hpp"
+#include "solver/geostatic.hpp"
 
 namespace otm {
 
@@ -126,6 +128,8 @@ void probe_values(const std::vector<Probe>& probes, const Model& m, std::vector<
       out.push_back(pt.J[i]);
     } else if (p.field == "porosity") {
       out.push_back(pt.porosity[i]);
+    } else if (p.field == "plastic_strain") {
+      out.push_back(pt.plastic_strain[i]);
     } else if (p.field == "u") {
       out.push_back(n.ux[i]);
       out.push_back(n.uy[i]);
@@ -177,7 +181,9 @@ class Frames {
          {"excess_pore_pressure", {excess_.data()}},
          {"J", {p.J.data()}},
          {"porosity", {p.porosity.data()}},
-         {"volume", {p.volume.data()}}});
+         {"volume", {p.volume.data()}},
+         {"plastic_strain", {p.plastic_strain.data()}},
+         {"cohesion", {p.cohesion.data()}}});
     nodes_.write(m.time, n.count, n.x.data(), n.y.data(),
                  {{"u", {n.ux.data(), n.uy.data(), z}},
                   {"w", {n.wx.data(), n.wy.data(), z}},
@@ -302,7 +308,20 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   };
 
   const double tiny_energy = 1e-30;
+  std::optional<GeostaticSummary> geostatic;
   try {
+    if (scene.geostatic) {
+      geostatic = run_geostatic_stage(m, scene, mesh, options.progress);
+      if (!geostatic->finite) throw Unstable("non-finite values in the geostatic settling stage");
+      if (!geostatic->converged) {
+        throw Unstable(
+            format("geostatic settling did not converge within max_time = %g s: "
+                   "max |v| = %.6g m/s, tolerance %g m/s",
+                   scene.geostatic->max_time, geostatic->max_velocity,
+                   scene.geostatic->velocity_tolerance));
+      }
+      if (options.progress) std::fprintf(stderr, "otmsoil: dynamic stage from t = 0\n");
+    }
     initialise(m);
     critical.estimate(m, kFirstPowerIterations);
     Array J_at_estimate = m.points.J;
@@ -404,9 +423,22 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   summary["energy"] = {{"kinetic", e.kinetic},
                        {"stored", e.stored},
                        {"drag_dissipation", e.drag_dissipation},
+                       {"plastic_dissipation", e.plastic_dissipation},
+                       {"damping_dissipation", e.damping_dissipation},
                        {"external_work", e.external_work},
                        {"initial", e.initial},
                        {"balance_error", e.relative_error()}};
+  if (geostatic) {
+    summary["initial_state"] = {{"type", "geostatic"},
+                                {"water_table", geostatic->water_table},
+                                {"K0", geostatic->K0},
+                                {"converged", geostatic->converged},
+                                {"settling_steps", geostatic->settling_steps},
+                                {"settling_time", geostatic->settling_time},
+                                {"min_time", geostatic->min_time},
+                                {"max_velocity", geostatic->max_velocity},
+                                {"dt", geostatic->dt}};
+  }
   std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
   return result;
 }

@@ -529,7 +529,7 @@ TEST(SceneErrors, UnknownEnumStrings) {
   j["soil"]["model"] = "hencki";
   expect_error_at(j, "soil.model",
                   "\"hencki\" is not a known model; allowed \"hencky\", "
-                  "\"neo_hookean_compaction\"; did you mean \"hencky\"?");
+                  "\"neo_hookean_compaction\", \"drucker_prager\"; did you mean \"hencky\"?");
   j = base();
   j["geometry"]["type"] = "circle";
   expect_error_at(j, "geometry.type", "is not a known type");

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "physics/materials/elastic_state.hpp"
+
 namespace otm {
 
 SymTensor log_strain(const Tensor2& F) {
@@ -26,6 +28,32 @@ double Hencky::stored_energy(const Tensor2& F) const {
 IsotropicTangent Hencky::tangent(const Tensor2& F) const {
   const double J = F.det();
   return {lambda / J, G / J};
+}
+
+SymTensor Hencky::update(const Tensor2& f, PlasticState& state) const {
+  state.elastic_b = push_forward_elastic_b(f, state.elastic_b);
+  return stress_of(state.elastic_b);
+}
+
+SymTensor Hencky::stress_of(const SymTensor& elastic_b) const {
+  const SymTensor e = log_strain_of_b(elastic_b);
+  const double volumetric = lambda * (e.xx + e.yy + e.zz);
+  return {volumetric + 2.0 * G * e.xx, volumetric + 2.0 * G * e.yy, volumetric + 2.0 * G * e.zz,
+          2.0 * G * e.xy};
+}
+
+double Hencky::stored_energy_of(const SymTensor& elastic_b) const {
+  const SymTensor e = log_strain_of_b(elastic_b);
+  const double trace = e.xx + e.yy + e.zz;
+  return 0.5 * lambda * trace * trace + G * double_contraction(e, e);
+}
+
+SymTensor Hencky::elastic_b_for_stress(const SymTensor& tau) const {
+  // tr tau = (3 lambda + 2 G) tr eps, then eps = (tau - lambda tr eps I) / (2 G).
+  const double trace = (tau.xx + tau.yy + tau.zz) / (3.0 * lambda + 2.0 * G);
+  const double shift = lambda * trace, inv_2G = 0.5 / G;
+  return b_of_log_strain({(tau.xx - shift) * inv_2G, (tau.yy - shift) * inv_2G,
+                          (tau.zz - shift) * inv_2G, tau.xy * inv_2G});
 }
 
 }  // namespace otm

@@ -3,6 +3,7 @@
 // elasticity at small strain (for checks against linear theory).
 #pragma once
 
+#include "physics/materials/drucker_prager.hpp"
 #include "physics/materials/tensor.hpp"
 
 namespace otm {
@@ -14,6 +15,14 @@ struct Hencky {
   SymTensor kirchhoff_stress(const Tensor2& F) const;
   double stored_energy(const Tensor2& F) const;
   IsotropicTangent tangent(const Tensor2& F) const;
+
+  // State-based form (Drucker-Prager without yield): b^e <- f b^e f^T with the incremental
+  // deformation gradient f, tau = stress_of(b^e). With b^e = I initially this equals
+  // kirchhoff_stress(F); unlike the total form it keeps a prescribed initial stress.
+  SymTensor update(const Tensor2& f, PlasticState& state) const;
+  SymTensor stress_of(const SymTensor& elastic_b) const;       // tau of b^e (b_zz kept)
+  double stored_energy_of(const SymTensor& elastic_b) const;   // per reference volume [J/m^3]
+  SymTensor elastic_b_for_stress(const SymTensor& tau) const;  // inverse of stress_of
 };
 
 // Logarithmic strain 1/2 ln(F F^T), plane strain (eps_zz = 0).

@@ -1,0 +1,230 @@
+#include "solver/geostatic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "physics/mixture.hpp"
+#include "solver/critical_dt.hpp"
+#include "solver/explicit_step.hpp"
+
+namespace otm {
+
+namespace {
+
+constexpr int kPowerIterations = 60;
+constexpr int kUpdatePowerIterations = 10;
+
+double max_node_speed(const Nodes& n) {
+  double largest = 0.0;
+  for (std::size_t a = 0; a < n.count; ++a)
+    largest = std::max(largest, std::hypot(n.vx[a], n.vy[a]));
+  return largest;
+}
+
+double gravity_magnitude(const Scene& scene) {
+  return -scene.gravity[1];
+}
+
+}  // namespace
+
+double geostatic_K0(const Scene& scene) {
+  if (scene.geostatic && scene.geostatic->K0) return *scene.geostatic->K0;
+  if (scene.soil.model == SoilSpec::Model::drucker_prager)
+    return 1.0 - std::sin(scene.soil.friction_angle);
+  const double lambda = scene.soil.lame_lambda, G = scene.soil.shear_modulus;
+  const double nu = lambda / (2.0 * (lambda + G));
+  return nu / (1.0 - nu);
+}
+
+void set_hydrostatic_pore_pressure(Model& m, double water_table) {
+  Points& p = m.points;
+  const double g = std::hypot(m.gravity[0], m.gravity[1]);
+  for (std::size_t i = 0; i < p.count; ++i) {
+    p.pore_pressure[i] = m.water_density * g * std::max(0.0, water_table - p.y[i]);
+    p.pore_pressure0[i] = p.pore_pressure[i];
+  }
+}
+
+double TopSurface::top_at(double x) const {
+  double top = -std::numeric_limits<double>::infinity();
+  for (const auto& s : segments) {
+    const double xa = s[0], ya = s[1], xb = s[2], yb = s[3];
+    if (x < std::min(xa, xb) || x > std::max(xa, xb)) continue;
+    top = std::max(top, ya + (yb - ya) * (x - xa) / (xb - xa));
+  }
+  if (std::isfinite(top)) return top;
+  for (std::size_t a = 0; a < node_x.size(); ++a)
+    if (std::abs(node_x[a] - x) <= spacing) top = std::max(top, node_y[a]);
+  return top;
+}
+
+TopSurface top_surface(const Discretisation& mesh) {
+  TopSurface surface;
+  surface.node_x = mesh.node_x;
+  surface.node_y = mesh.node_y;
+  surface.spacing = mesh.spacing;
+  for (const auto& [name, boundary] : mesh.boundaries) {
+    for (const auto& [a, b] : boundary.segments) {
+      // Body on the left of a -> b: the outward normal (dy, -dx) points up where dx < 0.
+      const double dx = mesh.node_x[b] - mesh.node_x[a];
+      if (dx < 0.0)
+        surface.segments.push_back(
+            {mesh.node_x[a], mesh.node_y[a], mesh.node_x[b], mesh.node_y[b]});
+    }
+  }
+  return surface;
+}
+
+void apply_k0_state(Model& m, const Scene& scene, const TopSurface& surface) {
+  const GeostaticSpec& spec = *scene.geostatic;
+  set_hydrostatic_pore_pressure(m, spec.water_table);
+  const double K0 = geostatic_K0(scene), g = gravity_magnitude(scene);
+  const double rho_w = m.water_density;
+  Points& p = m.points;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    const double rho = mixture_density(p.porosity[i], rho_w, m.solid_density);
+    const double y = p.y[i], top = std::max(surface.top_at(p.x[i]), y);
+    // The part of the column below the water table is buoyant.
+    const double submerged = std::max(0.0, std::min(top, spec.water_table) - y);
+    const double vertical = rho * g * (top - y) - rho_w * g * submerged;
+    const SymTensor tau{-K0 * vertical, -vertical, -K0 * vertical, 0.0};  // J = 1
+    const SymTensor b = elastic_b_for_stress(m.material, tau);
+    p.be_xx[i] = b.xx;
+    p.be_yy[i] = b.yy;
+    p.be_zz[i] = b.zz;
+    p.be_xy[i] = b.xy;
+  }
+}
+
+GeostaticSummary settle(Model& m, const Scene& scene, bool progress) {
+  const GeostaticSpec& spec = *scene.geostatic;
+  GeostaticSummary summary;
+  summary.K0 = geostatic_K0(scene);
+  summary.water_table = spec.water_table;
+  Nodes& n = m.nodes;
+
+  // Minimum settling time: two drained P-wave transits of the body height.
+  double y_min = std::numeric_limits<double>::infinity(), y_max = -y_min;
+  for (std::size_t a = 0; a < n.count; ++a) {
+    y_min = std::min(y_min, n.y[a]);
+    y_max = std::max(y_max, n.y[a]);
+  }
+  const double rho = mixture_density(scene.soil.porosity, m.water_density, m.solid_density);
+  const double drained_speed =
+      std::sqrt((scene.soil.lame_lambda + 2.0 * scene.soil.shear_modulus) / rho);
+  summary.min_time = spec.min_time ? *spec.min_time
+                                   : std::min(spec.max_time, 2.0 * (y_max - y_min) / drained_speed);
+
+  // Fluid off (w held), pore pressure held; gravity only.
+  const auto constraints = n.constraint;
+  const auto prescribed_index = n.prescribed_index;
+  const auto loads = m.loads;
+  const auto base = m.base_acceleration;
+  const double damping = m.mass_damping;
+  for (int d = 0; d < 4; ++d) {
+    for (std::size_t a = 0; a < n.count; ++a) {
+      if (d >= kWx) n.constraint[d][a] = Constraint::prescribed;
+      n.prescribed_index[d][a] = -1;
+    }
+  }
+  m.loads.clear();
+  m.base_acceleration.reset();
+  m.mass_damping = spec.settling_damping;
+  m.hold_pore_pressure = true;
+
+  initialise(m);
+  CriticalTimeStep critical;
+  critical.estimate(m, kPowerIterations);
+  auto choose_dt = [&] {
+    return scene.time.dt ? *scene.time.dt : scene.time.cfl * critical.last();
+  };
+  double dt = choose_dt();
+  PhaseSeconds seconds{};
+  bool finite = accelerations(m, m.time, dt);
+  while (finite && m.time < spec.max_time * (1.0 - 1e-12)) {
+    if (m.step > 0 && m.step % scene.time.critical_dt_every == 0) {
+      critical.estimate(m, kUpdatePowerIterations);
+      dt = choose_dt();
+    }
+    finite = explicit_step(m, std::min(dt, spec.max_time - m.time), seconds);
+    summary.max_velocity = max_node_speed(n);
+    if (!std::isfinite(summary.max_velocity)) finite = false;
+    if (m.time >= summary.min_time && summary.max_velocity < spec.velocity_tolerance) {
+      summary.converged = true;
+      break;
+    }
+  }
+  summary.finite = finite;
+  summary.settling_steps = m.step;
+  summary.settling_time = m.time;
+  summary.dt = dt;
+
+  n.constraint = constraints;
+  n.prescribed_index = prescribed_index;
+  m.loads = loads;
+  m.base_acceleration = base;
+  m.mass_damping = damping;
+  m.hold_pore_pressure = false;
+  if (progress) {
+    std::fprintf(stderr,
+                 "otmsoil: geostatic settling %s after %ld steps, t = %.4g s (minimum %.4g s), "
+                 "max |v| = %.3e m/s (tolerance %.1e)\n",
+                 summary.converged ? "converged" : "NOT converged", summary.settling_steps,
+                 summary.settling_time, summary.min_time, summary.max_velocity,
+                 spec.velocity_tolerance);
+  }
+  return summary;
+}
+
+void reset_to_settled(Model& m, const Scene& scene) {
+  Nodes& n = m.nodes;
+  n.x0 = n.x;
+  n.y0 = n.y;
+  for (Array* a : {&n.ux, &n.uy, &n.wx, &n.wy, &n.vx, &n.vy, &n.wvx, &n.wvy, &n.ax, &n.ay, &n.wax,
+                   &n.way, &n.dux, &n.duy, &n.dwx, &n.dwy}) {
+    std::fill(a->begin(), a->end(), 0.0);
+  }
+  for (Array& f : m.damping_force) std::fill(f.begin(), f.end(), 0.0);
+  for (Array& f : m.drag_force) std::fill(f.begin(), f.end(), 0.0);
+
+  Points& p = m.points;
+  p.x0 = p.x;
+  p.y0 = p.y;
+  p.volume0 = p.volume;
+  p.porosity0 = p.porosity;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    // Keep sigma': with J = 1 from now on, tau must equal the settled Cauchy stress.
+    const SymTensor b = elastic_b_for_stress(m.material, {p.sxx[i], p.syy[i], p.szz[i], p.sxy[i]});
+    p.be_xx[i] = b.xx;
+    p.be_yy[i] = b.yy;
+    p.be_zz[i] = b.zz;
+    p.be_xy[i] = b.xy;
+    p.Fxx[i] = p.Fyy[i] = p.J[i] = 1.0;
+    p.Fxy[i] = p.Fyx[i] = 0.0;
+    p.dFxx[i] = p.dFyy[i] = 1.0;
+    p.dFxy[i] = p.dFyx[i] = 0.0;
+    p.div_w[i] = 0.0;
+  }
+  std::fill(m.plastic_dissipation.begin(), m.plastic_dissipation.end(), 0.0);
+  set_hydrostatic_pore_pressure(m, scene.geostatic->water_table);
+  m.time = 0.0;
+  m.step = 0;
+}
+
+GeostaticSummary run_geostatic_stage(Model& m, const Scene& scene, const Discretisation& mesh,
+                                     bool progress) {
+  apply_k0_state(m, scene, top_surface(mesh));
+  if (progress) {
+    std::fprintf(stderr,
+                 "otmsoil: geostatic stage: water table y = %g m, K0 = %.4g, K0 stress and "
+                 "hydrostatic p0 at %zu points\n",
+                 scene.geostatic->water_table, geostatic_K0(scene), m.points.count);
+  }
+  GeostaticSummary summary = settle(m, scene, progress);
+  if (summary.converged) reset_to_settled(m, scene);
+  return summary;
+}
+
+}  // namespace otm

@@ -1,0 +1,190 @@
+// Geostatic initial stage (reference §5, "Decision: the initial state", and its assertion 1):
+// hydrostatic pore pressure, K0 stresses from the overburden, drained settling with mass
+// damping, reset to the settled configuration. Coarse versions: a saturated level layer with
+// the water table at its top, and a trapezoidal embankment on a layer (a Gmsh polygon) with
+// the water table at the layer top. Soil and water of the seed's embankment slide
+// (Drucker-Prager, phi = 15, psi = 5, c = 50 kPa; the K0 state is inside the cone).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "physics/mixture.hpp"
+#include "physics_util.hpp"
+
+using nlohmann::json;
+using namespace otm;
+
+namespace {
+
+constexpr double kG = 9.81, kRhoW = 1000.0;
+
+json embankment_soil() {
+  return {{"model", "drucker_prager"}, {"young_modulus", 50e6}, {"poisson_ratio", 0.3},
+          {"solid_density", 2647},     {"porosity", 0.322},     {"friction_angle", 15},
+          {"dilatancy_angle", 5},      {"cohesion", 5e4},       {"hardening", -2e4},
+          {"cone", "plane_strain"}};
+}
+
+json geostatic_scene(const json& geometry, const json& boundaries, double water_table) {
+  return {{"geometry", geometry},
+          {"soil", embankment_soil()},
+          {"water", {{"bulk_modulus", 1e7}, {"density", kRhoW}, {"permeability", 1e-5}}},
+          {"gravity", {0, -kG}},
+          {"initial_state",
+           {{"type", "geostatic"},
+            {"water_table", water_table},
+            {"settling", {{"mass_damping", 40}, {"velocity_tolerance", 1e-3}, {"max_time", 3}}}}},
+          {"boundaries", boundaries},
+          {"time", {{"end", 1e-9}, {"cfl", 0.8}}},
+          {"output", {{"vtu", false}}}};
+}
+
+json level_layer() {
+  return geostatic_scene({{"type", "rectangle"}, {"width", 10}, {"height", 10}, {"spacing", 0.5}},
+                         {{"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
+                          {"right", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
+                          {"bottom", {{"u_x", "fixed"}, {"u_y", "fixed"}, {"w_y", "fixed"}}}},
+                         10.0);
+}
+
+// Layer 70 m x 5 m, embankment 4 m high with 6 m wide slopes and a 30 m crest on x = 35.
+json embankment() {
+  return geostatic_scene(
+      {{"type", "polygon"},
+       {"vertices", {{0, 0}, {70, 0}, {70, 5}, {56, 5}, {50, 9}, {20, 9}, {14, 5}, {0, 5}}},
+       {"edge_names",
+        {"base", "right", "right_berm", "right_slope", "crest", "left_slope", "left_berm", "left"}},
+       {"spacing", 1.0}},
+      {{"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
+       {"right", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
+       {"base", {{"u_x", "fixed"}, {"u_y", "fixed"}, {"w_y", "fixed"}}}},
+      5.0);
+}
+
+struct Checked {
+  double worst_pressure = 0.0;  // max |p - rho_w g depth| [Pa]
+  double worst_vertical = 0.0;  // max |sigma'_v / overburden - 1| of the bands on the axis
+  double worst_point = 0.0;     // the same for single points (for the record)
+  int bands = 0;
+};
+
+// After the stage (first observer call: the initial state of the dynamic run). sigma'_v on the
+// axis is read as the volume average over horizontal bands of height h and the given width:
+// single points carry a checkerboard of about gamma' h / 3 (one point per triangle, two
+// triangles per node cell; irregular on a Gmsh mesh) that does not belong to the overburden.
+Checked check_state(const Model& m, double water_table, double top, double axis_x, double spacing,
+                    double half_width, double bottom_excluded = 0.0) {
+  Checked c;
+  const Points& p = m.points;
+  const double rho = p.density[0];
+  const int band_count = static_cast<int>(std::ceil(top / spacing)) + 1;
+  std::vector<double> stress(band_count, 0.0), reference(band_count, 0.0);
+  for (std::size_t i = 0; i < p.count; ++i) {
+    const double depth = std::max(0.0, water_table - p.y[i]);
+    c.worst_pressure =
+        std::max(c.worst_pressure, std::abs(p.pore_pressure[i] - kRhoW * kG * depth));
+    if (std::abs(p.x[i] - axis_x) > half_width) continue;
+    const double overburden =
+        rho * kG * (top - p.y[i]) - kRhoW * kG * std::max(0.0, std::min(top, water_table) - p.y[i]);
+    const int band = static_cast<int>(std::floor(p.y[i] / spacing + 0.5));  // around node rows
+    stress[band] += p.volume[i] * -p.syy[i];
+    reference[band] += p.volume[i] * overburden;
+    if (top - p.y[i] > spacing)
+      c.worst_point = std::max(c.worst_point, std::abs(-p.syy[i] / overburden - 1.0));
+  }
+  for (int b = 0; b < band_count; ++b) {
+    if (reference[b] == 0.0 || top - b * spacing < 1.5 * spacing) continue;  // empty or surface
+    if ((b + 0.5) * spacing <= bottom_excluded) continue;
+    c.worst_vertical = std::max(c.worst_vertical, std::abs(stress[b] / reference[b] - 1.0));
+    ++c.bands;
+  }
+  return c;
+}
+
+double max_speed(const Model& m) {
+  double v = 0.0;
+  for (std::size_t a = 0; a < m.nodes.count; ++a)
+    v = std::max(v, std::hypot(m.nodes.vx[a], m.nodes.vy[a]));
+  return v;
+}
+
+}  // namespace
+
+TEST(Geostatic, LevelLayerIsHydrostaticWithK0StressesAndAtRest) {
+  const Scene scene = test::scene_from(level_layer(), "level_layer");
+  const std::string dir = test::temp_dir("level");
+  Checked c;
+  bool first = true;
+  const RunResult r = test::run_quiet(scene, dir, [&](const Model& m) {
+    if (!first) return;
+    first = false;
+    c = check_state(m, 10.0, 10.0, 5.0, 0.5, 0.5);
+    EXPECT_EQ(m.time, 0.0);
+    EXPECT_EQ(max_speed(m), 0.0);  // velocities reset
+    for (std::size_t i = 0; i < m.points.count; ++i) {
+      ASSERT_EQ(m.points.J[i], 1.0);
+      ASSERT_EQ(m.points.x0[i], m.points.x[i]);
+      ASSERT_EQ(m.points.pore_pressure0[i], m.points.pore_pressure[i]);
+    }
+  });
+  ASSERT_EQ(r.status, "completed") << r.message;
+  const json s = test::read_json(dir + "/summary.json")["initial_state"];
+  std::printf(
+      "level layer: settled in %d steps, %.3f s, max |v| %.2e m/s; worst |p - p_hyd| "
+      "%.3g Pa, worst sigma'_v error on the axis %.4f (%d bands; single points %.4f)\n",
+      s["settling_steps"].get<int>(), s["settling_time"].get<double>(),
+      s["max_velocity"].get<double>(), c.worst_pressure, c.worst_vertical, c.bands, c.worst_point);
+  EXPECT_TRUE(s["converged"].get<bool>());
+  EXPECT_LT(s["max_velocity"].get<double>(), 1e-3);
+  EXPECT_NEAR(s["K0"].get<double>(), 1.0 - std::sin(15.0 * M_PI / 180.0), 1e-12);
+  EXPECT_LE(c.worst_pressure, 0.01 * kRhoW * kG * 10.0);
+  EXPECT_GE(c.bands, 18);
+  EXPECT_LE(c.worst_vertical, 0.03);
+}
+
+TEST(Geostatic, EmbankmentOnALayerSettlesWithOverburdenUnderTheCrest) {
+  const Scene scene = test::scene_from(embankment(), "embankment");
+  const std::string dir = test::temp_dir("embankment");
+  Checked c;
+  bool first = true;
+  const RunResult r = test::run_quiet(scene, dir, [&](const Model& m) {
+    // The two bands on the fixed base of the Gmsh mesh are left out: there the checkerboard
+    // does not average out in a band (measured: +2.2% and -4.5%, -2.5% together).
+    if (first) c = check_state(m, 5.0, 9.0, 35.0, 1.0, 3.0, 1.5);
+    first = false;
+  });
+  ASSERT_EQ(r.status, "completed") << r.message;
+  const json s = test::read_json(dir + "/summary.json")["initial_state"];
+  std::printf(
+      "embankment: settled in %d steps, %.3f s, max |v| %.2e m/s; worst |p - p_hyd| %.3g "
+      "Pa, worst sigma'_v error under the crest %.4f (%d bands; single points %.4f)\n",
+      s["settling_steps"].get<int>(), s["settling_time"].get<double>(),
+      s["max_velocity"].get<double>(), c.worst_pressure, c.worst_vertical, c.bands, c.worst_point);
+  EXPECT_TRUE(s["converged"].get<bool>());
+  EXPECT_LT(s["max_velocity"].get<double>(), 1e-3);
+  EXPECT_LE(c.worst_pressure, 0.01 * kRhoW * kG * 5.0);
+  EXPECT_GE(c.bands, 6);
+  EXPECT_LE(c.worst_vertical, 0.03);
+}
+
+TEST(Geostatic, LevelLayerStaysStillInTheDynamicContinuation) {
+  json j = level_layer();
+  j["time"]["end"] = 0.5;
+  j["initial_state"]["settling"]["velocity_tolerance"] = 1e-4;
+  const Scene scene = test::scene_from(j, "level_still");
+  const std::string dir = test::temp_dir("still");
+  double largest = 0.0, largest_excess = 0.0;
+  const RunResult r = test::run_quiet(scene, dir, [&](const Model& m) {
+    largest = std::max(largest, max_speed(m));
+    for (std::size_t i = 0; i < m.points.count; ++i)
+      largest_excess = std::max(largest_excess,
+                                std::abs(m.points.pore_pressure[i] - m.points.pore_pressure0[i]));
+  });
+  ASSERT_EQ(r.status, "completed") << r.message;
+  std::printf("dynamic continuation over 0.5 s: max |v| %.3e m/s, max |p - p0| %.3g Pa\n", largest,
+              largest_excess);
+  EXPECT_LT(largest, 1e-3);
+  EXPECT_LT(largest_excess, 1e-3 * kRhoW * kG * 10.0);
+}
