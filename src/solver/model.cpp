@@ -14,6 +14,17 @@ Material make_material(const SoilSpec& soil) {
       return NeoHookeanCompaction{soil.lame_lambda, soil.shear_modulus, soil.porosity};
     case SoilSpec::Model::hencky_cauchy:
       return HenckyCauchy{soil.lame_lambda, soil.shear_modulus};
+    case SoilSpec::Model::drucker_prager: {
+      DruckerPragerParameters q;
+      q.bulk_modulus = soil.lame_lambda + 2.0 * soil.shear_modulus / 3.0;
+      q.shear_modulus = soil.shear_modulus;
+      q.cohesion = soil.cohesion;
+      q.hardening = soil.hardening;
+      q.friction_angle = soil.friction_angle;
+      q.dilatancy_angle = soil.dilatancy_angle;
+      q.cone = soil.cone;
+      return DruckerPrager::from(q);
+    }
   }
   return Hencky{soil.lame_lambda, soil.shear_modulus};
 }
@@ -71,6 +82,7 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.material = make_material(scene.soil);
   m.dry = !scene.has_water;
   m.water_density = water_density;
+  if (const auto* dp = std::get_if<DruckerPrager>(&m.material)) p.cohesion.assign(np, dp->c0);
   m.solid_density = scene.soil.solid_density;
   m.water_bulk_modulus = scene.water.bulk_modulus;
   m.grain_bulk_modulus = scene.soil.grain_bulk_modulus;
@@ -81,6 +93,7 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
       scene.solver.pressure_smoothing == SolverSpec::PressureSmoothing::nodal;
   m.permeability_law = scene.water.permeability_law;
   m.permeability0 = scene.water.permeability;
+  m.mass_damping = scene.solver.mass_damping;
 
   for (const auto& [name, bc] : scene.boundaries) {
     const BoundaryMesh& boundary = mesh.boundaries.at(name);
@@ -109,9 +122,10 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
         {mesh.boundaries.at(load.boundary).segments, load.traction, load.time_function});
   }
 
-  for (Array* a : {&m.delta_ln_J, &m.delta_div_w, &m.point_mass, &m.point_water_mass,
-                   &m.point_water_mass_over_n, &m.point_drag, &m.total_stress_xx_V,
-                   &m.total_stress_yy_V, &m.total_stress_xy_V, &m.pore_pressure_V}) {
+  for (Array* a :
+       {&m.delta_ln_J, &m.delta_div_w, &m.point_mass, &m.point_water_mass,
+        &m.point_water_mass_over_n, &m.point_drag, &m.total_stress_xx_V, &m.total_stress_yy_V,
+        &m.total_stress_xy_V, &m.pore_pressure_V, &m.plastic_dissipation}) {
     a->assign(np, 0.0);
   }
   m.drag_force[0].assign(nn, 0.0);
@@ -120,6 +134,7 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
     m.pressure_increment_V.assign(np, 0.0);
     m.node_pressure_increment.assign(nn, 0.0);
   }
+  for (Array& f : m.damping_force) f.assign(nn, 0.0);
   return m;
 }
 

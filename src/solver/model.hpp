@@ -53,6 +53,9 @@ struct Model {
 
   PermeabilityLaw permeability_law;  // k of each point from its J (updated in phase 4)
   double permeability0 = 0.0;        // k0: the scene's water.permeability [m/s]
+  double mass_damping = 0.0;  // alpha [1/s]: force -alpha M v at the predicted velocity
+  // Drained settling (geostatic stage): pore pressure held, only the porosity follows J.
+  bool hold_pore_pressure = false;
 
   std::vector<PrescribedVelocity> prescribed_velocities;
   std::vector<TractionLoad> loads;
@@ -65,9 +68,12 @@ struct Model {
 
   // Phase 4 with nodal pressure smoothing: point dp V and the nodal projection of dp.
   Array pressure_increment_V, node_pressure_increment;
+  Array plastic_dissipation;  // phase 7: V0 tau : delta eps^p of the step per point [J/m]
 
   // Drag force on the relative flow (x, y) of the current step, for the energy balance.
   std::array<Array, 2> drag_force;
+  // Mass-damping force alpha M v per dof of the current step (u_x, u_y, w_x, w_y), likewise.
+  std::array<Array, 4> damping_force;
 
   double time = 0.0;
   long step = 0;

@@ -530,7 +530,8 @@ TEST(SceneErrors, UnknownEnumStrings) {
   j["soil"]["model"] = "hencki";
   expect_error_at(j, "soil.model",
                   "\"hencki\" is not a known model; allowed \"hencky\", "
-                  "\"neo_hookean_compaction\", \"hencky_cauchy\"; did you mean \"hencky\"?");
+                  "\"neo_hookean_compaction\", \"hencky_cauchy\", \"drucker_prager\"; did you mean "
+                  "\"hencky\"?");
   j = base();
   j["geometry"]["type"] = "circle";
   expect_error_at(j, "geometry.type", "is not a known type");
