@@ -2,15 +2,17 @@
 # the missing Debian packages first (scripts/install_deps.sh, idempotent).
 #
 #   make            build (Release; -O3 -march=native locally, portable and -Werror in CI)
-#   make run        run the default scene (SCENE=input/xyz.json to choose another)
+#   make run        run the default scene, the seismic embankment (SCENE=input/xyz.json for another)
 #   make test       all tests (unit + coarse physics), via ctest
 #   make bench      Google Benchmark figures (ns per point-step, per phase, 1 and 2 threads)
+#   make scaling    the SCENE on 1 and 2 threads: wall time,
+#                   speedup, efficiency, identical probes
 #   make validate   validation runs and plots under validation/ (within 30 minutes)
 #   make validate-full  the same plus the long runs (fine sweeps, resolved boundary layers)
 #   make sanitize   unit tests under AddressSanitizer + UBSan (Debug)
 
 BUILD ?= build
-SCENE ?= input/default.json
+SCENE ?= input/embankment.json
 ifeq ($(CI),true)
   CMAKE_FLAGS ?= -DOTMSOIL_NATIVE=OFF -DOTMSOIL_WERROR=ON
 else
@@ -18,7 +20,7 @@ else
 endif
 CTEST_JOBS ?= 2
 
-.PHONY: all deps configure build run test bench validate validate-full sanitize format clean
+.PHONY: all deps configure build run test bench scaling validate validate-full sanitize format clean
 
 all: build
 
@@ -42,6 +44,9 @@ test: build
 
 bench: build
 	validation/bench.sh $(BUILD)
+
+scaling: build
+	validation/scaling.sh $(BUILD) $(SCENE)
 
 validate: build
 	validation/run_validation.sh $(BUILD) validate

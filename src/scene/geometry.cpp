@@ -426,6 +426,28 @@ Discretisation discretise_polygon(const GeometrySpec& g, const std::string& scen
     }
     for (const auto& [name, curves] : groups)
       gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, curves), name);
+    // Periodic pairs: the second edge is meshed as the translate of the first, so the two
+    // carry nodes at matching positions (needed by the scene's "tied" boundaries).
+    for (const auto& [first, second] : g.periodic_edges) {
+      const auto edge_of = [&](const std::string& name) {
+        const auto found = std::find(names.begin(), names.end(), name);
+        if (found == names.end())
+          fail(scene_file, "geometry", "periodic edge '" + name + "' is not an edge name");
+        return static_cast<std::size_t>(found - names.begin());
+      };
+      const std::size_t i = edge_of(first), k = edge_of(second);
+      const auto& a0 = v[i];
+      const auto& a1 = v[(i + 1) % n];
+      const auto& b0 = v[k];
+      const auto& b1 = v[(k + 1) % n];
+      // Edges of a counter-clockwise outline facing each other run in opposite directions.
+      const double tx = b1[0] - a0[0], ty = b1[1] - a0[1];
+      if (std::hypot(b0[0] - a1[0] - tx, b0[1] - a1[1] - ty) > 1e-9 * g.spacing)
+        fail(scene_file, "geometry",
+             "periodic edges '" + first + "' and '" + second + "' are not translates");
+      gmsh::model::mesh::setPeriodic(1, {lines[k]}, {lines[i]},
+                                     {1, 0, 0, tx, 0, 1, 0, ty, 0, 0, 1, 0, 0, 0, 0, 1});
+    }
     gmsh::option::setNumber("Mesh.Algorithm", 6);  // Frontal-Delaunay
     gmsh::option::setNumber("Mesh.MeshSizeMax", g.spacing);
     // Meshing errors are raised inside an OpenMP region, where an exception would
@@ -485,6 +507,7 @@ Discretisation discretise(const GeometrySpec& geometry, const std::string& scene
     case GeometrySpec::Type::rectangle:
       return discretise_rectangle(geometry, scene_file);
     case GeometrySpec::Type::polygon:
+    case GeometrySpec::Type::embankment:  // vertices and edge names set by the scene parser
       return discretise_polygon(geometry, scene_file);
     case GeometrySpec::Type::mesh_file:
       return discretise_mesh_file(geometry, scene_file);

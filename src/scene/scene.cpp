@@ -17,6 +17,8 @@
 #include <sstream>
 #include <utility>
 
+#include "scene/accelerogram.hpp"
+
 namespace otm {
 
 namespace {
@@ -495,7 +497,8 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
   static const EnumTable<GeometrySpec::Type> kTypes = {
       {"rectangle", GeometrySpec::Type::rectangle},
       {"polygon", GeometrySpec::Type::polygon},
-      {"mesh_file", GeometrySpec::Type::mesh_file}};
+      {"mesh_file", GeometrySpec::Type::mesh_file},
+      {"embankment", GeometrySpec::Type::embankment}};
   g.type = peek_enum(j, loc, "type", kTypes);
   Body body;
   switch (g.type) {
@@ -558,6 +561,35 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
       body.description = "the polygon";
       break;
     }
+    case GeometrySpec::Type::embankment: {
+      Obj o(j, loc,
+            {"type", "height", "crest_width", "slope", "foundation_thickness", "foundation_margin",
+             "spacing"},
+            "for type \"embankment\"");
+      o.get("type");
+      g.embankment_height = o.positive("height");
+      g.crest_width = o.positive("crest_width");
+      g.slope = o.positive("slope");
+      g.foundation_thickness = o.positive("foundation_thickness");
+      g.foundation_margin = o.positive("foundation_margin");
+      g.spacing = o.positive("spacing");
+      o.finish();
+      // Counter-clockwise from the left end of the base; x = 0 on the axis.
+      const double H = g.embankment_height, Hf = g.foundation_thickness;
+      const double half_crest = 0.5 * g.crest_width, toe = half_crest + g.slope * H;
+      const double half_width = toe + g.foundation_margin;
+      g.vertices = {{-half_width, 0.0}, {half_width, 0.0},    {half_width, Hf},
+                    {toe, Hf},          {half_crest, Hf + H}, {-half_crest, Hf + H},
+                    {-toe, Hf},         {-half_width, Hf}};
+      g.edge_names = {"base",  "right",      "foundation_top_right", "slope_right",
+                      "crest", "slope_left", "foundation_top_left",  "left"};
+      g.periodic_edges = {{"left", "right"}};
+      body.known = true;
+      body.outline = g.vertices;
+      body.boundary_names = g.edge_names;
+      body.description = "the embankment";
+      break;
+    }
     case GeometrySpec::Type::mesh_file: {
       Obj o(j, loc, {"type", "file", "spacing"}, "for type \"mesh_file\"");
       o.get("type");
@@ -588,7 +620,8 @@ TimeFunction parse_time_function(const json& j, const Loc& loc) {
   static const EnumTable<T> kTypes = {{"constant", T::constant},
                                       {"ramp", T::ramp},
                                       {"half_cosine", T::half_cosine},
-                                      {"harmonic", T::harmonic}};
+                                      {"harmonic", T::harmonic},
+                                      {"record", T::record}};
   TimeFunction f;
   f.type = peek_enum(j, loc, "type", kTypes);
   const std::string variant = "for type " + j.at("type").dump();
@@ -617,6 +650,19 @@ TimeFunction parse_time_function(const json& j, const Loc& loc) {
         o.at("ramp_periods")
             .fail(fmt(f.ramp_periods) + " is out of range; allowed ramp_periods >= 0");
       o.finish();
+      break;
+    }
+    case T::record: {
+      // A recorded history (accelerogram), read now; path relative to the scene file.
+      Obj o(j, loc, {"type", "file"}, variant);
+      o.get("type");
+      const std::string file = o.str("file");
+      if (file.empty()) o.at("file").fail("\"\" is empty; allowed a path to a two-column file");
+      std::filesystem::path resolved(file);
+      if (resolved.is_relative())
+        resolved = std::filesystem::path(loc.file()).parent_path() / resolved;
+      o.finish();
+      f = read_record(resolved.lexically_normal().string(), loc.file(), o.at("file").path());
       break;
     }
   }
@@ -769,15 +815,39 @@ std::map<std::string, BoundarySpec> parse_boundaries(const json& j, const Loc& l
                           body.boundary_names.end())
       bloc.fail("unknown boundary; allowed boundaries of " + body.description + ": " +
                 plain_list(body.boundary_names) + suggestion(it.key(), body.boundary_names));
-    Obj o(it.value(), bloc, {"u_x", "u_y", "w_x", "w_y", "pore_pressure"});
+    Obj o(it.value(), bloc, {"u_x", "u_y", "w_x", "w_y", "pore_pressure", "absorbing"});
     BoundarySpec spec;
     for (std::size_t d = 0; d < kDofs.size(); ++d)
       if (const json* v = o.find(kDofs[d])) spec.dof[d] = parse_component(*v, o.at(kDofs[d]));
     spec.pore_pressure = o.optional_number("pore_pressure");
+    if (const json* v = o.find("absorbing")) spec.absorbing = to_bool(*v, o.at("absorbing"));
     o.finish();
     out[it.key()] = spec;
   }
   return out;
+}
+
+// "tied": [["left", "right"], ...]: pairs of two different boundaries, each boundary in one
+// pair at most (the node-by-node matching is checked after meshing, in build_model).
+std::vector<std::array<std::string, 2>> parse_tied(const json& j, const Loc& loc,
+                                                   const Body& body) {
+  if (!j.is_array()) wrong_type(j, loc, "an array of boundary pairs [[\"left\", \"right\"]]");
+  std::vector<std::array<std::string, 2>> pairs;
+  std::set<std::string> used;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const Loc ploc = loc / i;
+    if (!j[i].is_array() || j[i].size() != 2)
+      ploc.fail(j[i], "is not a pair; allowed [\"first_boundary\", \"second_boundary\"]");
+    std::array<std::string, 2> pair;
+    for (std::size_t k = 0; k < 2; ++k) {
+      pair[k] = to_str(j[i][k], ploc / k);
+      check_boundary(pair[k], ploc / k, body);
+      if (!used.insert(pair[k]).second)
+        (ploc / k).fail(json(pair[k]), "is tied twice; allowed each boundary in one pair");
+    }
+    pairs.push_back(pair);
+  }
+  return pairs;
 }
 
 std::vector<LoadSpec> parse_loads(const json& j, const Loc& loc, const Body& body) {
@@ -854,14 +924,20 @@ ProbeSpec parse_probe(const json& j, const Loc& loc, const Body& body) {
                                                    "porosity",
                                                    "u",
                                                    "w",
-                                                   "reaction"};
+                                                   "reaction",
+                                                   "base_acceleration"};
   EnumTable<std::string> table;
   for (const auto& f : kFields) table.emplace_back(f, f);
   ProbeSpec p;
   p.field = peek_enum(j, loc, "field", table);
   const bool reaction = p.field == "reaction";
-  Obj o(j, loc, {"name", "field", reaction ? "boundary" : "point"},
-        reaction ? "for field \"reaction\"" : "for a point field");
+  const bool global = p.field == "base_acceleration";  // a(t) itself: no point, no boundary
+  std::vector<std::string> keys = {"name", "field"};
+  if (!global) keys.push_back(reaction ? "boundary" : "point");
+  Obj o(j, loc, keys,
+        global     ? "for field \"base_acceleration\""
+        : reaction ? "for field \"reaction\""
+                   : "for a point field");
   o.get("field");
   p.name = o.str("name");
   if (!is_identifier(p.name))
@@ -871,7 +947,7 @@ ProbeSpec parse_probe(const json& j, const Loc& loc, const Body& body) {
   if (reaction) {
     p.boundary = o.str("boundary");
     check_boundary(p.boundary, o.at("boundary"), body);
-  } else {
+  } else if (!global) {
     p.point = o.point("point");
     if (body.known && !contains(body.outline, p.point))
       o.at("point").fail(json(p.point),
@@ -922,7 +998,7 @@ OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double 
 Scene build_scene(const json& root, const std::string& file) {
   Obj o(root, Loc(file, "", ""),
         {"geometry", "soil", "water", "gravity", "base_acceleration", "initial", "boundaries",
-         "loads", "time", "lme", "solver", "output"});
+         "tied", "loads", "time", "lme", "solver", "output"});
   Scene s;
   s.file = file;
   s.name = std::filesystem::path(file).stem().string();
@@ -945,6 +1021,7 @@ Scene build_scene(const json& root, const std::string& file) {
   }
   if (const json* v = o.find("boundaries"))
     s.boundaries = parse_boundaries(*v, o.at("boundaries"), body);
+  if (const json* v = o.find("tied")) s.tied = parse_tied(*v, o.at("tied"), body);
   if (const json* v = o.find("loads")) s.loads = parse_loads(*v, o.at("loads"), body);
   s.time = parse_time(o.get("time"), o.at("time"));
   if (const json* v = o.find("lme")) s.lme = parse_lme(*v, o.at("lme"));

@@ -21,14 +21,21 @@ class SceneError : public std::runtime_error {
 };
 
 struct GeometrySpec {
-  enum class Type { rectangle, polygon, mesh_file };
+  enum class Type { rectangle, polygon, mesh_file, embankment };
   Type type = Type::rectangle;
   double width = 0.0, height = 0.0;             // rectangle [m]
   std::array<double, 2> origin{0.0, 0.0};       // rectangle lower-left corner [m]
   std::vector<std::array<double, 2>> vertices;  // polygon, counter-clockwise [m]
   std::vector<std::string> edge_names;          // polygon: name of edge i (vertex i -> i+1)
   std::string mesh_file;                        // Gmsh .msh (physical lines name boundaries)
-  double spacing = 0.0;                         // nominal node spacing h [m]
+  // polygon: pairs of edges meshed with matching nodes (Gmsh periodic meshing, the second
+  // edge the translate of the first); the embankment sets {"left", "right"}.
+  std::vector<std::array<std::string, 2>> periodic_edges;
+  // embankment (input/README.md "geometry"): a trapezoidal dam on a foundation layer, axis at
+  // x = 0, base at y = 0; the parser turns it into `vertices` and `edge_names` [m, slope -].
+  double embankment_height = 0.0, crest_width = 0.0, slope = 0.0;
+  double foundation_thickness = 0.0, foundation_margin = 0.0;
+  double spacing = 0.0;  // nominal node spacing h [m]
 };
 
 struct SoilSpec {
@@ -58,6 +65,9 @@ struct ComponentBC {
 struct BoundarySpec {
   std::array<ComponentBC, 4> dof;       // indexed by otm::Dof: u_x, u_y, w_x, w_y
   std::optional<double> pore_pressure;  // prescribed p on a drained boundary [Pa]
+  // Lysmer-Kuhlemeyer viscous dashpots on the mixture (u) equation: traction
+  // -rho V_p (v.n) n - rho V_s (v.t) t, undrained V_p (input/README.md "boundaries").
+  bool absorbing = false;
 };
 
 struct LoadSpec {
@@ -120,6 +130,9 @@ struct Scene {
   std::optional<BaseAccelerationSpec> base_acceleration;
   double initial_pore_pressure = 0.0;  // p_w0 [Pa]
   std::map<std::string, BoundarySpec> boundaries;
+  // Tied boundary pairs: each node of the first moves with the node of the second at the
+  // same elevation, in all four dofs (a free-field column; input/README.md "tied").
+  std::vector<std::array<std::string, 2>> tied;
   std::vector<LoadSpec> loads;
   TimeSpec time;
   LmeSpec lme;

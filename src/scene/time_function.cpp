@@ -1,5 +1,6 @@
 #include "scene/time_function.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace otm {
@@ -27,6 +28,15 @@ double TimeFunction::operator()(double t) const {
     case Type::harmonic: {
       const double envelope = frequency > 0.0 ? half_cosine(t, ramp_periods / frequency) : 1.0;
       return envelope * std::sin(2.0 * kPi * frequency * t + phase);
+    }
+    case Type::record: {
+      if (times.empty() || t < times.front() || t > times.back()) return 0.0;
+      // First sample time > t; t lies in [times[k-1], times[k]].
+      const auto k =
+          static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+      if (k >= times.size()) return values.back();
+      const double s = (t - times[k - 1]) / (times[k] - times[k - 1]);
+      return values[k - 1] + s * (values[k] - values[k - 1]);
     }
   }
   return 1.0;

@@ -11,7 +11,7 @@ namespace otm {
 double EnergyBalance::relative_error() const {
   const double scale = std::max(input, kinetic + stored);
   if (!(scale > 0.0)) return 0.0;
-  return std::abs(kinetic + stored + drag_dissipation - external_work - initial) / scale;
+  return std::abs(kinetic + stored + drag_dissipation + absorbed - external_work - initial) / scale;
 }
 
 double kinetic_energy(const Model& m) {
@@ -45,6 +45,7 @@ void EnergyMonitor::start(const Model& m) {
     }
   }
   previous_drag_ = m.drag_force;
+  previous_dashpot_ = m.dashpot_force;
   update_levels(m);
   balance_.initial = balance_.kinetic + balance_.stored;
   balance_.input = balance_.initial;
@@ -66,6 +67,12 @@ void EnergyMonitor::accumulate_work(const Model& m) {
     return 0.5 * ((previous_drag_[0][a] + m.drag_force[0][a]) * n.dwx[a] +
                   (previous_drag_[1][a] + m.drag_force[1][a]) * n.dwy[a]);
   });
+  // Trapezoidal like the work; the dashpot force opposes the motion, so this is >= 0.
+  const double absorbed =
+      m.absorbing_boundaries.empty() ? 0.0 : -ordered_sum(n.count, [&](std::size_t a) {
+        return 0.5 * ((previous_dashpot_[0][a] + m.dashpot_force[0][a]) * n.dux[a] +
+                      (previous_dashpot_[1][a] + m.dashpot_force[1][a]) * n.duy[a]);
+      });
   const long nn = static_cast<long>(n.count);
   for (int d = 0; d < 4; ++d) {
     Array& previous = previous_external_[d];
@@ -73,6 +80,8 @@ void EnergyMonitor::accumulate_work(const Model& m) {
     for (long a = 0; a < nn; ++a) previous[a] = n.external_force[d][a] + n.reaction[d][a];
   }
   previous_drag_ = m.drag_force;
+  if (!m.absorbing_boundaries.empty()) previous_dashpot_ = m.dashpot_force;
+  balance_.absorbed += absorbed;
   balance_.external_work += work;
   balance_.drag_dissipation += dissipation;
   balance_.input += std::abs(work);

@@ -13,10 +13,11 @@ struct EnergyBalance {
   double stored = 0.0;            // skeleton strain energy + fluid storage (p - p0)^2 V / 2Q [J/m]
   double drag_dissipation = 0.0;  // integral of drag force . dw [J/m]
   double external_work = 0.0;     // integral of (external + support forces) . du, dw [J/m]
+  double absorbed = 0.0;          // -integral of dashpot force . du (absorbing boundaries) [J/m]
   double initial = 0.0;           // kinetic + stored at the start [J/m]
   double input = 0.0;             // initial + sum of |work increments|: the energy budget [J/m]
 
-  // |kinetic + stored + dissipation - work - initial| / max(budget, kinetic + stored).
+  // |kinetic + stored + dissipation + absorbed - work - initial| / max(budget, kinetic + stored).
   double relative_error() const;
 };
 
@@ -34,6 +35,7 @@ class EnergyMonitor {
   EnergyBalance balance_;
   std::array<Array, 4> previous_external_;
   std::array<Array, 2> previous_drag_;
+  std::array<Array, 2> previous_dashpot_;
 };
 
 }  // namespace otm

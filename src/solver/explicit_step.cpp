@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/mixture.hpp"
@@ -201,6 +202,94 @@ void boundary_forces(Model& m, double t) {
   }
 }
 
+// Lysmer-Kuhlemeyer dashpots at the predicted velocity, lumped to the segment ends
+// (serial: boundary only, fixed order); kept apart in m.dashpot_force for the energy balance.
+void dashpot_forces(Model& m) {
+  Nodes& n = m.nodes;
+  if (m.absorbing_boundaries.empty()) return;
+  std::fill(m.dashpot_force[0].begin(), m.dashpot_force[0].end(), 0.0);
+  std::fill(m.dashpot_force[1].begin(), m.dashpot_force[1].end(), 0.0);
+  for (const AbsorbingBoundary& bc : m.absorbing_boundaries) {
+    for (const auto& [a, b] : bc.segments) {
+      const double dx = n.x[b] - n.x[a], dy = n.y[b] - n.y[a];
+      const double length = std::hypot(dx, dy);
+      const double tx = dx / length, ty = dy / length;  // tangent; outward normal (ty, -tx)
+      for (int node : {a, b}) {
+        const double vn = n.vx[node] * ty - n.vy[node] * tx;
+        const double vt = n.vx[node] * tx + n.vy[node] * ty;
+        const double fn = -0.5 * length * bc.normal_impedance * vn;
+        const double ft = -0.5 * length * bc.shear_impedance * vt;
+        const double fx = fn * ty + ft * tx, fy = -fn * tx + ft * ty;
+        m.dashpot_force[0][node] += fx;
+        m.dashpot_force[1][node] += fy;
+        n.force[kUx][node] += fx;
+        n.force[kUy][node] += fy;
+      }
+    }
+  }
+}
+
+struct RowSolution {
+  double au, aw;
+};
+
+// One direction of the 2x2 system [m, m_w; m_w, m_ww] [a_u; a_w] = [f_u; f_w]; a prescribed
+// component keeps its value (au, aw in) and moves to the right-hand side (reference §6.4).
+RowSolution solve_rows(double mass, double mw, double mww, double fu, double fw, bool u_prescribed,
+                       bool w_prescribed, double au, double aw) {
+  if (mass <= 0.0) return {u_prescribed ? au : 0.0, w_prescribed ? aw : 0.0};
+  if (!u_prescribed && !w_prescribed) {
+    const double det = mass * mww - mw * mw;
+    return {(mww * fu - mw * fw) / det, (mass * fw - mw * fu) / det};
+  }
+  if (!u_prescribed) return {(fu - mw * aw) / mass, aw};
+  if (!w_prescribed) return {au, (fw - mw * au) / mww};
+  return {au, aw};
+}
+
+// Tied pairs (scene "tied"): the 2x2 system of the pair's summed masses and forces, solved
+// once; both nodes get its accelerations, and their own drag force and reactions. Prescribed
+// components are shared by both nodes of a pair (build_model), so only the free ones change.
+void tied_accelerations(Model& m, double dt) {
+  Nodes& n = m.nodes;
+  const long pairs = static_cast<long>(m.tied_pairs.size());
+  const double gamma_drag = m.drag_gamma;
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < pairs; ++k) {
+    const auto [a, b] = m.tied_pairs[k];
+    for (int dir = 0; dir < 2; ++dir) {
+      const int du = dir, dw = dir + 2;
+      Array& acc_u = dir == 0 ? n.ax : n.ay;
+      Array& acc_w = dir == 0 ? n.wax : n.way;
+      const Array& wdot = dir == 0 ? n.wvx : n.wvy;
+      const bool u_prescribed = n.constraint[du][a] == Constraint::prescribed;
+      const bool w_prescribed = n.constraint[dw][a] == Constraint::prescribed;
+      if (u_prescribed && w_prescribed) continue;
+      const double mass = n.mass_mixture[a] + n.mass_mixture[b];
+      const double mw = n.mass_water[a] + n.mass_water[b];
+      const double c = n.drag[a] + n.drag[b];
+      const double mww = n.mass_water_over_n[a] + n.mass_water_over_n[b] + gamma_drag * dt * c;
+      const double fu = n.force[du][a] + n.force[du][b];
+      const double fw = n.force[dw][a] - n.drag[a] * wdot[a] + n.force[dw][b] - n.drag[b] * wdot[b];
+      const auto [au, aw] =
+          solve_rows(mass, mw, mww, fu, fw, u_prescribed, w_prescribed, acc_u[a], acc_w[a]);
+      for (const int node : {a, b}) {
+        acc_u[node] = au;
+        acc_w[node] = aw;
+        const double drag_velocity = w_prescribed ? wdot[node] : wdot[node] + gamma_drag * dt * aw;
+        m.drag_force[dir][node] = n.drag[node] * drag_velocity;
+        n.reaction[du][node] =
+            u_prescribed ? n.mass_mixture[node] * au + n.mass_water[node] * aw - n.force[du][node]
+                         : 0.0;
+        n.reaction[dw][node] = w_prescribed
+                                   ? n.mass_water[node] * au + n.mass_water_over_n[node] * aw +
+                                         n.drag[node] * wdot[node] - n.force[dw][node]
+                                   : 0.0;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool accelerations(Model& m, double t, double dt) {
@@ -227,6 +316,7 @@ bool accelerations(Model& m, double t, double dt) {
     n.force[kWy][a] = body_w * gy + g.wy;
   }
   boundary_forces(m, t);
+  dashpot_forces(m);
 
   // Per node and direction: [m, m_w; m_w, m_n + g dt c] [a_u; a_w] = [f_u; f_w - c wdot_pred].
   const double gamma_drag = m.drag_gamma;
@@ -244,19 +334,9 @@ bool accelerations(Model& m, double t, double dt) {
       const bool u_prescribed = n.constraint[du][a] == Constraint::prescribed;
       const bool w_prescribed = n.constraint[dw][a] == Constraint::prescribed;
       const double mww = mn + gamma_drag * dt * c;
-      double au = acc_u[a], aw = acc_w[a];  // the prescribed values where prescribed
-      if (mass <= 0.0) {
-        au = u_prescribed ? au : 0.0;
-        aw = w_prescribed ? aw : 0.0;
-      } else if (!u_prescribed && !w_prescribed) {
-        const double det = mass * mww - mw * mw;
-        au = (mww * fu - mw * fw) / det;
-        aw = (mass * fw - mw * fu) / det;
-      } else if (!u_prescribed) {
-        au = (fu - mw * aw) / mass;
-      } else if (!w_prescribed) {
-        aw = (fw - mw * au) / mww;
-      }
+      // acc_u, acc_w hold the prescribed values where prescribed.
+      const auto [au, aw] =
+          solve_rows(mass, mw, mww, fu, fw, u_prescribed, w_prescribed, acc_u[a], acc_w[a]);
       acc_u[a] = au;
       acc_w[a] = aw;
       const double drag_velocity = w_prescribed ? wdot_pred : wdot_pred + gamma_drag * dt * aw;
@@ -266,6 +346,7 @@ bool accelerations(Model& m, double t, double dt) {
       if (!std::isfinite(au) || !std::isfinite(aw)) non_finite |= 1;
     }
   }
+  tied_accelerations(m, dt);
   return non_finite == 0;
 }
 

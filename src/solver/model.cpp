@@ -1,10 +1,51 @@
 #include "solver/model.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include "physics/mixture.hpp"
 
 namespace otm {
 
 namespace {
+
+// Node pairs of two tied boundaries at equal initial elevation (within 1e-3 h), in order of
+// increasing elevation. Throws SceneError if the boundaries do not pair up node by node.
+std::vector<std::array<int, 2>> tie_by_elevation(const Scene& scene, const Discretisation& mesh,
+                                                 std::size_t index) {
+  const auto& names = scene.tied[index];
+  const std::string where = scene.file + ": tied." + std::to_string(index) + ": ";
+  std::array<std::vector<int>, 2> nodes;
+  for (int k = 0; k < 2; ++k) {
+    const auto found = mesh.boundaries.find(names[k]);
+    if (found == mesh.boundaries.end())
+      throw SceneError(where + "\"" + names[k] + "\" is not a boundary of the mesh");
+    nodes[k] = found->second.nodes;
+    std::stable_sort(nodes[k].begin(), nodes[k].end(),
+                     [&](int a, int b) { return mesh.node_y[a] < mesh.node_y[b]; });
+  }
+  if (nodes[0].size() != nodes[1].size())
+    throw SceneError(where + "\"" + names[0] + "\" has " + std::to_string(nodes[0].size()) +
+                     " nodes and \"" + names[1] + "\" " + std::to_string(nodes[1].size()) +
+                     "; tied boundaries need one node of each at every elevation");
+  const double tolerance = 1e-3 * mesh.spacing;
+  std::vector<std::array<int, 2>> pairs;
+  for (std::size_t i = 0; i < nodes[0].size(); ++i) {
+    const int a = nodes[0][i], b = nodes[1][i];
+    if (std::abs(mesh.node_y[a] - mesh.node_y[b]) > tolerance || a == b) {
+      std::ostringstream s;
+      s.precision(10);
+      s << where << "node at y = " << mesh.node_y[a] << " on \"" << names[0]
+        << "\" has no partner at the same elevation on \"" << names[1]
+        << "\" (nearest in order: y = " << mesh.node_y[b]
+        << "); allowed boundaries whose nodes match within 1e-3 h";
+      throw SceneError(s.str());
+    }
+    pairs.push_back({a, b});
+  }
+  return pairs;
+}
 
 Material make_material(const SoilSpec& soil) {
   switch (soil.model) {
@@ -95,6 +136,43 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
     if (bc.pore_pressure && *bc.pore_pressure != 0.0) {
       m.pore_pressure_boundaries.push_back({boundary.segments, *bc.pore_pressure});
     }
+    if (bc.absorbing) {
+      // Impedances of the initial mixture; undrained P speed, as the low-permeability
+      // mixture moves as one medium at seismic frequencies (input/README.md "boundaries").
+      const double rho =
+          mixture_density(scene.soil.porosity, scene.water.density, scene.soil.solid_density);
+      const double Q = storage_modulus(scene.soil.porosity, scene.water.bulk_modulus,
+                                       scene.soil.grain_bulk_modulus);
+      const double D = scene.soil.lame_lambda + 2.0 * scene.soil.shear_modulus;
+      m.absorbing_boundaries.push_back(
+          {boundary.segments, std::sqrt(rho * (D + Q)), std::sqrt(rho * scene.soil.shear_modulus)});
+    }
+  }
+  // Tied pairs: a node is tied once; a prescribed component of one node is imposed on its
+  // partner too (a fixed one wins over a prescribed velocity, else the first node's).
+  std::vector<char> tied(nn, 0);
+  for (std::size_t i = 0; i < scene.tied.size(); ++i) {
+    for (const auto& pair : tie_by_elevation(scene, mesh, i)) {
+      for (const int a : pair) {
+        if (tied[a])
+          throw SceneError(scene.file + ": tied." + std::to_string(i) + ": node at (" +
+                           std::to_string(mesh.node_x[a]) + ", " + std::to_string(mesh.node_y[a]) +
+                           ") is already tied; allowed each node in one pair");
+        tied[a] = 1;
+      }
+      for (int d = 0; d < 4; ++d) {
+        auto& c = m.nodes.constraint[d];
+        auto& index = m.nodes.prescribed_index[d];
+        const auto [a, b] = pair;
+        if (c[a] != Constraint::prescribed && c[b] != Constraint::prescribed) continue;
+        const bool fixed = (c[a] == Constraint::prescribed && index[a] == -1) ||
+                           (c[b] == Constraint::prescribed && index[b] == -1);
+        const int shared = fixed ? -1 : c[a] == Constraint::prescribed ? index[a] : index[b];
+        c[a] = c[b] = Constraint::prescribed;
+        index[a] = index[b] = shared;
+      }
+      m.tied_pairs.push_back(pair);
+    }
   }
   for (const LoadSpec& load : scene.loads) {
     m.loads.push_back(
@@ -108,6 +186,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   }
   m.drag_force[0].assign(nn, 0.0);
   m.drag_force[1].assign(nn, 0.0);
+  m.dashpot_force[0].assign(nn, 0.0);
+  m.dashpot_force[1].assign(nn, 0.0);
   return m;
 }
 

@@ -33,6 +33,13 @@ struct PorePressureBoundary {
   double pore_pressure = 0.0;  // [Pa]
 };
 
+// Lysmer-Kuhlemeyer dashpots on the mixture equation: traction -Z_n (v.n) n - Z_t (v.t) t.
+struct AbsorbingBoundary {
+  std::vector<std::array<int, 2>> segments;
+  double normal_impedance = 0.0;  // rho V_p, undrained V_p = sqrt((D + Q) / rho) [Pa s/m]
+  double shear_impedance = 0.0;   // rho V_s, V_s = sqrt(G / rho) [Pa s/m]
+};
+
 struct Model {
   Nodes nodes;
   Points points;
@@ -50,6 +57,10 @@ struct Model {
   std::vector<PrescribedVelocity> prescribed_velocities;
   std::vector<TractionLoad> loads;
   std::vector<PorePressureBoundary> pore_pressure_boundaries;
+  std::vector<AbsorbingBoundary> absorbing_boundaries;
+  // Tied node pairs (scene "tied"), sorted by the pair's elevation, boundary pair by boundary
+  // pair: both nodes get the accelerations of the pair's summed masses and forces.
+  std::vector<std::array<int, 2>> tied_pairs;
 
   // Per-point quantities handed from one phase to the next.
   Array delta_ln_J, delta_div_w;                                                   // phase 3 -> 4
@@ -58,6 +69,8 @@ struct Model {
 
   // Drag force on the relative flow (x, y) of the current step, for the energy balance.
   std::array<Array, 2> drag_force;
+  // Dashpot force of the absorbing boundaries on u (x, y) of the current step [N].
+  std::array<Array, 2> dashpot_force;
 
   double time = 0.0;
   long step = 0;

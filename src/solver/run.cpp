@@ -132,6 +132,8 @@ void probe_values(const std::vector<Probe>& probes, const Model& m, std::vector<
     } else if (p.field == "w") {
       out.push_back(n.wx[i]);
       out.push_back(n.wy[i]);
+    } else if (p.field == "base_acceleration") {
+      out.push_back(base_acceleration_at(m, m.time));
     } else if (p.field == "reaction") {
       double rx = 0.0, ry = 0.0;
       for (int a : p.nodes) {
@@ -252,7 +254,8 @@ Model prepare_model(const Scene& scene, Discretisation* mesh_out) {
         throw SceneError(scene.file + ": output.probes." + std::to_string(i) + ".boundary: \"" +
                          probe.boundary + "\" is not a boundary of the mesh");
       }
-    } else if (!contains(mesh, probe.point[0], probe.point[1])) {
+    } else if (probe.field != "base_acceleration" &&
+               !contains(mesh, probe.point[0], probe.point[1])) {
       throw SceneError(scene.file + ": output.probes." + std::to_string(i) + ".point: [" +
                        format("%g, %g", probe.point[0], probe.point[1]) +
                        "] lies outside the body; allowed: a point inside the geometry");
@@ -405,6 +408,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                        {"stored", e.stored},
                        {"drag_dissipation", e.drag_dissipation},
                        {"external_work", e.external_work},
+                       {"absorbed", e.absorbed},
                        {"initial", e.initial},
                        {"balance_error", e.relative_error()}};
   std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";

@@ -1,0 +1,150 @@
+// Time function "record" (recorded accelerogram): file reading, interpolation and the errors,
+// through the scene parser (path relative to the scene file).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "../support/scratch_directory.hpp"
+#include "scene/accelerogram.hpp"
+#include "scene/scene.hpp"
+
+using nlohmann::json;
+using otm::SceneError;
+using otm::TimeFunction;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void write(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+// A valid scene with base shaking from `record` (a path as written in the scene).
+std::string scene_with_record(const std::string& record) {
+  json j = json::parse(R"({
+    "geometry": { "type": "rectangle", "width": 1, "height": 1, "spacing": 0.25 },
+    "soil": { "model": "hencky", "young_modulus": 1e7, "poisson_ratio": 0.3,
+              "solid_density": 2700, "porosity": 0.4 },
+    "water": { "bulk_modulus": 2e9, "permeability": 1e-4 },
+    "time": { "end": 1.0 }
+  })");
+  j["base_acceleration"] = {{"amplitude", 1.0},
+                            {"time_function", {{"type", "record"}, {"file", record}}}};
+  return j.dump();
+}
+
+std::string error_of(const std::string& text, const std::string& scene_path) {
+  try {
+    otm::parse_scene(text, scene_path);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return "";
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+TEST(Accelerogram, ReadsCommentsCommasAndInterpolatesLinearly) {
+  const fs::path dir = otm::test::scratch_directory();
+  fs::create_directories(dir / "motions");
+  write(dir / "motions" / "a.txt",
+        "# time [s]  acceleration [m/s^2]\n"
+        "0.0   0.0\n"
+        "\n"
+        "0.1, 2.0   # peak\n"
+        "0.3\t-1.0\n"
+        "  0.4 ,0.5\n");
+  const otm::Scene scene =
+      otm::parse_scene(scene_with_record("motions/a.txt"), (dir / "scene.json").string());
+  const TimeFunction& f = scene.base_acceleration->time_function;
+  ASSERT_EQ(f.type, TimeFunction::Type::record);
+  ASSERT_EQ(f.times.size(), 4u);
+  EXPECT_DOUBLE_EQ(f(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(f(0.05), 1.0);
+  EXPECT_DOUBLE_EQ(f(0.1), 2.0);
+  EXPECT_NEAR(f(0.2), 0.5, 1e-15);
+  EXPECT_NEAR(f(0.275), -0.625, 1e-15);
+  EXPECT_DOUBLE_EQ(f(0.4), 0.5);  // last sample
+  // Zero outside the record.
+  EXPECT_EQ(f(-0.01), 0.0);
+  EXPECT_EQ(f(0.4000001), 0.0);
+  EXPECT_EQ(f(10.0), 0.0);
+}
+
+TEST(Accelerogram, ReproducesASampledSineToItsSamplingError) {
+  const fs::path dir = otm::test::scratch_directory();
+  std::ofstream out(dir / "sine.txt");
+  out.precision(17);
+  const double f = 1.5, dt = 1e-3;
+  for (int i = 0; i <= 2000; ++i) out << i * dt << " " << std::sin(2 * M_PI * f * i * dt) << "\n";
+  out.close();
+  const TimeFunction r = otm::read_record((dir / "sine.txt").string(), "s.json", "k");
+  double worst = 0.0;
+  for (double t = 0.0; t <= 2.0; t += 3.7e-4)
+    worst = std::max(worst, std::abs(r(t) - std::sin(2 * M_PI * f * t)));
+  // Linear interpolation error <= (dt^2 / 8) max|f''| = (dt^2 / 8) (2 pi f)^2.
+  const double bound = dt * dt / 8.0 * std::pow(2 * M_PI * f, 2);
+  EXPECT_LE(worst, bound * 1.0001);
+  EXPECT_GT(worst, 0.2 * bound);  // the interpolation is linear, not exact
+}
+
+TEST(Accelerogram, ErrorsNameFileAndLine) {
+  const fs::path dir = otm::test::scratch_directory();
+  const std::string scene = (dir / "scene.json").string();
+  const std::string key = "base_acceleration.time_function.file";
+
+  std::string m = error_of(scene_with_record("missing.txt"), scene);
+  EXPECT_TRUE(has(m, scene + ": " + key + ": ")) << m;
+  EXPECT_TRUE(has(m, (dir / "missing.txt").string() + ": cannot open")) << m;
+
+  write(dir / "one.txt", "# only one row\n0 1\n");
+  m = error_of(scene_with_record("one.txt"), scene);
+  EXPECT_TRUE(has(m, "one.txt: 1 data rows; a record needs at least 2")) << m;
+
+  write(dir / "flat.txt", "0 1\n0.1 2\n0.1 3\n");
+  m = error_of(scene_with_record("flat.txt"), scene);
+  EXPECT_TRUE(has(m, "flat.txt line 3: time 0.1 does not increase")) << m;
+
+  write(dir / "back.txt", "0 1\n0.2 2\n0.1 3\n");
+  m = error_of(scene_with_record("back.txt"), scene);
+  EXPECT_TRUE(has(m, "back.txt line 3: time 0.1 does not increase")) << m;
+
+  write(dir / "text.txt", "# header\n0 1\n0.1 abc\n");
+  m = error_of(scene_with_record("text.txt"), scene);
+  EXPECT_TRUE(has(m, "text.txt line 3: value \"abc\" is not a finite number")) << m;
+
+  write(dir / "time.txt", "0 1\nx1 2\n");
+  m = error_of(scene_with_record("time.txt"), scene);
+  EXPECT_TRUE(has(m, "time.txt line 2: time \"x1\" is not a finite number")) << m;
+
+  write(dir / "three.txt", "0 1 2\n");
+  m = error_of(scene_with_record("three.txt"), scene);
+  EXPECT_TRUE(has(m, "three.txt line 1: 3 fields; expected two columns")) << m;
+
+  write(dir / "commas.txt", "0,,1\n");
+  m = error_of(scene_with_record("commas.txt"), scene);
+  EXPECT_TRUE(has(m, "commas.txt line 1: empty field")) << m;
+
+  write(dir / "nan.txt", "0 1\n0.1 nan\n");
+  m = error_of(scene_with_record("nan.txt"), scene);
+  EXPECT_TRUE(has(m, "nan.txt line 2: value \"nan\" is not a finite number")) << m;
+
+  json j = json::parse(scene_with_record("a.txt"));
+  j["base_acceleration"]["time_function"]["scale"] = 2;
+  m = error_of(j.dump(), scene);
+  EXPECT_TRUE(has(m, "base_acceleration.time_function.scale: unknown key")) << m;
+  j["base_acceleration"]["time_function"].erase("scale");
+  j["base_acceleration"]["time_function"]["file"] = "";
+  m = error_of(j.dump(), scene);
+  EXPECT_TRUE(has(m, key + ": \"\" is empty")) << m;
+}

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# make scaling: runs one scene on 1 and on 2 threads and prints the wall time, point-steps per
+# second, speedup and parallel efficiency, the load average before each run, and whether the
+# two probes.csv files are identical byte for byte (results must not depend on the threads).
+#
+# usage: validation/scaling.sh [build] [scene] [--set key=value ...]
+#   default build "build", default scene input/embankment.json; VTU output is switched off
+#   (--set output.vtu=false) so the figure is the solver's, not the disk's.
+set -euo pipefail
+build=${1:-build}
+scene=${2:-input/embankment.json}
+shift $(( $# >= 2 ? 2 : $# ))
+otmsoil="$build/bin/otmsoil"
+out=$(mktemp -d "${TMPDIR:-/tmp}/otmsoil_scaling.XXXXXX")
+py=/usr/bin/python3
+echo "scaling: $scene on $(nproc) cores; output in $out"
+for threads in 1 2; do
+  load=$(cut -d' ' -f1-3 /proc/loadavg)
+  start=$(date +%s.%N)
+  "$otmsoil" run "$scene" --out "$out/t$threads" --threads "$threads" \
+    --set output.vtu=false "$@" 2> "$out/t$threads.log"
+  end=$(date +%s.%N)
+  $py - "$out/t$threads/summary.json" "$threads" "$load" "$start" "$end" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+wall = float(sys.argv[5]) - float(sys.argv[4])
+print(f"threads {sys.argv[2]}: load average before {sys.argv[3]}; wall {wall:.1f} s "
+      f"(solver loop {s['loop_seconds']:.1f} s); {s['steps']} steps x {s['points']} points; "
+      f"{s['point_steps_per_second']:.4g} point-steps/s; status {s['status']}")
+PY
+done
+$py - "$out/t1/summary.json" "$out/t2/summary.json" <<'PY'
+import json, sys
+one, two = (json.load(open(p)) for p in sys.argv[1:3])
+speedup = one["loop_seconds"] / two["loop_seconds"]
+print(f"speedup {speedup:.2f} on 2 threads; parallel efficiency {100 * speedup / 2:.0f}%")
+PY
+if cmp -s "$out/t1/probes.csv" "$out/t2/probes.csv"; then
+  echo "probes.csv: identical on 1 and 2 threads (byte for byte)"
+else
+  echo "probes.csv: DIFFERENT on 1 and 2 threads"; exit 1
+fi
