@@ -11,8 +11,8 @@ namespace otm {
 double EnergyBalance::relative_error() const {
   const double scale = std::max(input, kinetic + stored);
   if (!(scale > 0.0)) return 0.0;
-  return std::abs(kinetic + stored + drag_dissipation + plastic_dissipation + damping_dissipation -
-                  external_work - initial) /
+  return std::abs(kinetic + stored + drag_dissipation + plastic_dissipation + damping_dissipation +
+                  absorbed - external_work - initial) /
          scale;
 }
 
@@ -51,6 +51,7 @@ void EnergyMonitor::start(const Model& m) {
   }
   previous_drag_ = m.drag_force;
   previous_damping_ = m.damping_force;
+  previous_dashpot_ = m.dashpot_force;
   update_levels(m);
   balance_.initial = balance_.kinetic + balance_.stored;
   balance_.input = balance_.initial;
@@ -84,6 +85,12 @@ void EnergyMonitor::accumulate_work(const Model& m) {
   }
   const double plastic =
       ordered_sum(m.points.count, [&](std::size_t i) { return m.plastic_dissipation[i]; });
+  // Trapezoidal like the work; the dashpot force opposes the motion, so this is >= 0.
+  const double absorbed =
+      m.absorbing_boundaries.empty() ? 0.0 : -ordered_sum(n.count, [&](std::size_t a) {
+        return 0.5 * ((previous_dashpot_[0][a] + m.dashpot_force[0][a]) * n.dux[a] +
+                      (previous_dashpot_[1][a] + m.dashpot_force[1][a]) * n.duy[a]);
+      });
   const long nn = static_cast<long>(n.count);
   for (int d = 0; d < dofs; ++d) {
     Array& previous = previous_external_[d];
@@ -92,6 +99,8 @@ void EnergyMonitor::accumulate_work(const Model& m) {
   }
   if (!m.dry) previous_drag_ = m.drag_force;
   previous_damping_ = m.damping_force;
+  if (!m.absorbing_boundaries.empty()) previous_dashpot_ = m.dashpot_force;
+  balance_.absorbed += absorbed;
   balance_.external_work += work;
   balance_.damping_dissipation += damping;
   balance_.plastic_dissipation += plastic;

@@ -14,11 +14,12 @@ struct EnergyBalance {
   double drag_dissipation = 0.0;  // integral of drag force . dw [J/m]
   double plastic_dissipation = 0.0;  // sum over steps and points of V0 tau : delta eps^p [J/m]
   double damping_dissipation = 0.0;  // integral of the mass-damping force . (du, dw) [J/m]
+  double absorbed = 0.0;             // -integral of dashpot force . du (absorbing boundaries) [J/m]
   double external_work = 0.0;        // integral of (external + support forces) . du, dw [J/m]
   double initial = 0.0;              // kinetic + stored at the start [J/m]
   double input = 0.0;                // initial + sum of |work increments|: the energy budget [J/m]
 
-  // |kinetic + stored + dissipations - work - initial| / max(budget, kinetic + stored).
+  // |kinetic + stored + dissipations + absorbed - work - initial| / max(budget, kinetic + stored).
   double relative_error() const;
 };
 
@@ -37,6 +38,7 @@ class EnergyMonitor {
   std::array<Array, 4> previous_external_;
   std::array<Array, 2> previous_drag_;
   std::array<Array, 4> previous_damping_;
+  std::array<Array, 2> previous_dashpot_;
 };
 
 }  // namespace otm
