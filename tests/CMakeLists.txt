@@ -21,11 +21,11 @@ otmsoil_test_executable(otmsoil_unit_tests unit unit)
 # Physics tests: coarse versions of the validation cases (seconds each).
 otmsoil_test_executable(otmsoil_physics_tests physics physics)
 
-# The ParaView output of a short run of the default scene opens with VTK's own reader
+# The ParaView output of a short, coarse run of the default scene (the embankment) opens with VTK's own reader
 # (Debian's python3-vtk9, hence /usr/bin/python3).
 set(OTMSOIL_PVD_DIR ${CMAKE_BINARY_DIR}/test_output/pvd)
 add_test(NAME Output.PvdOpensWithVtkReader
-         COMMAND sh -c "rm -rf '${OTMSOIL_PVD_DIR}' && '$<TARGET_FILE:otmsoil>' run '${PROJECT_SOURCE_DIR}/input/default.json' --out '${OTMSOIL_PVD_DIR}' --set time.end=0.2 && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/validation/read_pvd.py' '${OTMSOIL_PVD_DIR}/points.pvd' '${OTMSOIL_PVD_DIR}/nodes.pvd'")
+         COMMAND sh -c "rm -rf '${OTMSOIL_PVD_DIR}' && '$<TARGET_FILE:otmsoil>' run '${PROJECT_SOURCE_DIR}/input/embankment.json' --out '${OTMSOIL_PVD_DIR}' --set time.end=0.2 --set geometry.spacing=1.0 && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/validation/read_pvd.py' '${OTMSOIL_PVD_DIR}/points.pvd' '${OTMSOIL_PVD_DIR}/nodes.pvd'")
 set_tests_properties(Output.PvdOpensWithVtkReader PROPERTIES LABELS physics ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The ZCB analytic oracle (u-w, u-p, consolidation; reference §2.3) reproduces every row of

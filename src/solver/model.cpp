@@ -163,10 +163,10 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
       // A dry scene: the dry density and no fluid stiffness.
       const double rho =
           mixture_density(scene.soil.porosity, water_density, scene.soil.solid_density);
-      const double Q = scene.has_water ? storage_modulus(scene.soil.porosity,
-                                                         scene.water.bulk_modulus,
-                                                         scene.soil.grain_bulk_modulus)
-                                       : 0.0;
+      const double Q = scene.has_water
+                           ? storage_modulus(scene.soil.porosity, scene.water.bulk_modulus,
+                                             scene.soil.grain_bulk_modulus)
+                           : 0.0;
       const double D = scene.soil.lame_lambda + 2.0 * scene.soil.shear_modulus;
       m.absorbing_boundaries.push_back(
           {boundary.segments, std::sqrt(rho * (D + Q)), std::sqrt(rho * scene.soil.shear_modulus)});

@@ -60,7 +60,7 @@ struct Model {
 
   PermeabilityLaw permeability_law;  // k of each point from its J (updated in phase 4)
   double permeability0 = 0.0;        // k0: the scene's water.permeability [m/s]
-  double mass_damping = 0.0;  // alpha [1/s]: force -alpha M v at the predicted velocity
+  double mass_damping = 0.0;         // alpha [1/s]: force -alpha M v at the predicted velocity
   // Drained settling (geostatic stage): pore pressure held, only the porosity follows J.
   bool hold_pore_pressure = false;
 
