@@ -20,6 +20,7 @@ for threads in 1 2; do
   "$otmsoil" run "$scene" --out "$out/t$threads" --threads "$threads" \
     --set output.vtu=false "$@" 2> "$out/t$threads.log"
   end=$(date +%s.%N)
+  echo "$start $end" > "$out/t$threads.wall"
   $py - "$out/t$threads/summary.json" "$threads" "$load" "$start" "$end" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
@@ -29,11 +30,14 @@ print(f"threads {sys.argv[2]}: load average before {sys.argv[3]}; wall {wall:.1f
       f"{s['point_steps_per_second']:.4g} point-steps/s; status {s['status']}")
 PY
 done
-$py - "$out/t1/summary.json" "$out/t2/summary.json" <<'PY'
+$py - "$out/t1/summary.json" "$out/t2/summary.json" "$out/t1.wall" "$out/t2.wall" <<'PY'
 import json, sys
 one, two = (json.load(open(p)) for p in sys.argv[1:3])
+wall = [float(b) - float(a) for a, b in (open(p).read().split() for p in sys.argv[3:5])]
 speedup = one["loop_seconds"] / two["loop_seconds"]
-print(f"speedup {speedup:.2f} on 2 threads; parallel efficiency {100 * speedup / 2:.0f}%")
+print(f"speedup {speedup:.2f} on 2 threads (solver loop); parallel efficiency "
+      f"{100 * speedup / 2:.0f}%; whole run (meshing, geostatic stage, loop) "
+      f"{wall[0] / wall[1]:.2f}")
 PY
 if cmp -s "$out/t1/probes.csv" "$out/t2/probes.csv"; then
   echo "probes.csv: identical on 1 and 2 threads (byte for byte)"
