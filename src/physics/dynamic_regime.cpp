@@ -1,5 +1,6 @@
 #include "physics/dynamic_regime.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace otm {
@@ -56,6 +57,14 @@ LoadingRate loading_rate(const Scene& scene) {
         omega = 1.0 / scene.time.end;
         kind = "step, omega = 1 / time.end";
         break;
+      case TimeFunction::Type::record: {
+        double step = scene.time.end;  // the samples' Nyquist angular frequency pi / dt_min
+        for (std::size_t k = 1; k < f.times.size(); ++k)
+          step = std::min(step, f.times[k] - f.times[k - 1]);
+        omega = kPi / step;
+        kind = "record, omega = pi / smallest sample interval";
+        break;
+      }
     }
     if (omega > rate.omega) rate = {omega, where + " (" + kind + ")"};
   };

@@ -1,0 +1,74 @@
+# tier: validate full
+# Rigid footing on a Drucker-Prager plate (reference §4.2 items 1 and 2; validation/footing.py).
+# validate: the drained Prandtl check at h = 0.2 m (as the ctest, with frames and the plot), and
+# the four saturated dilatancy cases at h = 0.2 m with the footing rate and the permeability
+# both 5 times the seed's (v B / c_v as in the seed), to s/B = 0.52.
+# full: in addition the drained check at h = 0.1 m and the four saturated cases at the seed's
+# rate (2e-2 m/s, k = 1e-4). At h = 0.1 m (also 0.15 m) the drained run currently stops near
+# s/B = 0.38: a material point beside the footing edge, where the heaved soil forms a near-
+# vertical wall, leaves the convex hull of its LME neighbours (exit code 3, recorded as a row).
+fast_footing=(--set water.permeability=5e-4
+  --set boundaries.footing.u_y.velocity=-0.1
+  --set boundaries.footing.u_y.time_function.duration=0.5
+  --set time.end=5.45 --set output.interval=0.2)
+
+# A stopped run (exit code 3) must not end the whole validation: its exit code becomes a row.
+footing_run() {  # row-label scene --out dir [otmsoil options]
+  local label=$1 code=0
+  shift
+  "$otmsoil" run "$@" || code=$?
+  row "$label" "otmsoil exit code, run $(basename "$3")" "$code" 0 0
+}
+
+footing_drained() {  # spacing
+  local spacing=$1 t0 t1 label="Footing drained (h = $1)" tag=${1/./}
+  t0=$(date +%s)
+  footing_run "$label" "$root/input/footing_drained.json" --out "$results/footing_drained_$tag" \
+    --set geometry.spacing="$spacing"
+  t1=$(date +%s)
+  json=$($py "$here/footing.py" --out "$results" --png "$here/footing_drained_h$tag.png" --prandtl \
+    --spacing "$spacing" "drained_h$tag=$results/footing_drained_$tag")
+  echo "$json"
+  plot "footing_drained_h$tag.png"
+  # The band -5% .. +15% around Prandtl's 1483.5 kPa is abs(q / q_u - 1.05) <= 0.10.
+  row "$label" "abs(q(s/B = 0.5) / 1483.5 kPa - 1.05)" \
+    "$($py -c "import json,sys; print('%.4g' % abs(json.loads(sys.argv[1])['prandtl']['cases']['drained_h$tag']['relative_error'] - 0.05))" "$json")" \
+    0.10 $((t1 - t0))
+  row "$label" "inertia |R_foot + R_base| / |R_foot|" \
+    "$(json_get "$json" cases "drained_h$tag" inertia_ratio)" 0.01 $((t1 - t0))
+}
+
+footing_saturated() {  # label spacing run-suffix [extra otmsoil options]
+  local label=$1 spacing=$2 suffix=$3
+  shift 3
+  local t0 t1 cases=() psi
+  t0=$(date +%s)
+  for psi in m10 0 10 20; do
+    footing_run "Footing saturated ($label)" "$root/input/footing_psi_$psi.json" \
+      --out "$results/footing_psi_${psi}_$suffix" --set geometry.spacing="$spacing" "$@"
+    cases+=("psi_$psi=$results/footing_psi_${psi}_$suffix")
+  done
+  t1=$(date +%s)
+  json=$($py "$here/footing.py" --out "$results/$suffix" --png "$here/footing_saturated_$suffix.png" \
+    --spacing "$spacing" "${cases[@]}")
+  echo "$json"
+  plot "footing_saturated_$suffix.png"
+  local ordered
+  ordered=$($py -c "import json,sys; o=json.loads(sys.argv[1])['ordering']
+print(0 if all(o[k]['pressure_nondecreasing_in_psi'] and o[k]['pore_pressure_decreasing_in_psi'] for k in ('0.3','0.4','0.5')) else 1)" "$json")
+  row "Footing saturated ($label)" "psi ordering of q and p at s/B = 0.3, 0.4, 0.5 (0 = ordered)" \
+    "$ordered" 0 $((t1 - t0))
+  for psi in m10 0 10 20; do
+    row "Footing saturated ($label)" "psi_$psi inertia |R_foot + R_base| / |R_foot|" \
+      "$(json_get "$json" cases "psi_$psi" inertia_ratio)" 0.01 $((t1 - t0))
+    row "Footing saturated ($label)" "psi_$psi max |p| / q extrapolated to the surface, x0 >= 2.5 m" \
+      "$(json_get "$json" cases "psi_$psi" surface_pressure_ratio)" 0.02 $((t1 - t0))
+  done
+}
+
+footing_drained 0.2
+footing_saturated "h = 0.2, 5 x rate and k" 0.2 fast "${fast_footing[@]}"
+if [[ $tier == full ]]; then
+  footing_drained 0.1
+  footing_saturated "h = 0.2, seed rate" 0.2 seed --set output.interval=0.5
+fi

@@ -1,0 +1,265 @@
+#!/usr/bin/python3
+"""Rigid footing on a (saturated) Drucker-Prager plate (reference validation.md §4): load-settlement
+curves from otmsoil runs of input/footing_*.json, the limit pressure at s/B = 0.5 against
+Prandtl's q_u = c N_c, the dilatancy ordering, the pore pressure under the footing at equal
+settlement, the inertia of the run and the pore pressure next to the drained surface.
+
+usage: /usr/bin/python3 validation/footing.py --out DIR --png FILE [--prandtl] [--spacing H]
+                                              CASE=RUN_DIR [CASE=RUN_DIR ...]
+
+For every case it writes DIR/footing_<CASE>_load_settlement.csv (settlement [m], s/B, mean
+footing pressure q = -reaction_y / half-width [Pa], mean pore pressure under the footing [Pa]
+(volume-weighted over the points starting at x0 <= B/2, depth <= B/2, from the VTU frames,
+interpolated in settlement), (R_foot + R_base) / R_foot) and prints one JSON document:
+  cases.<CASE>.limit_pressure        q at s/B = 0.5 [Pa]: mean of q over s/B in [0.48, 0.52]
+  cases.<CASE>.inertia_ratio         max over s/B in [0.1, 0.5] of |R_foot + R_base| / |R_foot|,
+                                     both vertical reactions averaged over windows of 0.02 B of
+                                     settlement (vertical equilibrium: with no body force and no
+                                     other vertical support, R_foot + R_base is the rate of the
+                                     total vertical momentum, i.e. the inertia force)
+  cases.<CASE>.surface_pressure_ratio  max over VTU frames with s/B >= 0.05 of |p_s| / q: the
+                                     material points starting at x0 >= 0.5 + 2B = 2.5 m (two
+                                     footing widths from its edge, beyond most of the Prandtl
+                                     mechanism) are grouped in strips of
+                                     width 2H in x0 and, per strip, in the layer within one
+                                     spacing H of the drained surface (y0 >= 5 - H) and the
+                                     layer below (5 - 2H <= y0 < 5 - H); p_s is the linear
+                                     extrapolation of the two layers' volume-weighted mean
+                                     pressures (at their mean depths) to the surface
+  cases.<CASE>.top_layer_ratio       the same maximum of |top-layer strip mean| / q, and
+  cases.<CASE>.pointwise_ratio       of |p| / q over the single top-layer points (these carry a
+                                     sign-alternating pressure mode with zero local mean)
+  cases.<CASE>.pressure_at / pore_pressure_at   q and the mean p under the footing at s/B = 0.1
+                                     ... 0.5 (q: mean over s/B +- 0.01; p: interpolated)
+  prandtl (with --prandtl): q_u, the limit pressure's relative error, pass within +15% / -5%
+  ordering (with several cases named psi_*): reaction and pore-pressure ordering over psi.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import xml.etree.ElementTree as ET
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+HALF_WIDTH = 0.5  # m, footing half-width of the half model
+B = 2 * HALF_WIDTH  # m, footing width
+PLATE = 5.0  # m, plate height (the surface is at y = PLATE)
+COHESION = 100e3  # Pa
+PHI = math.radians(20.0)
+SURFACE_FROM = HALF_WIDTH + 2 * B  # m: surface points start two footing widths from its edge
+SETTLEMENTS = [0.1, 0.2, 0.3, 0.4, 0.5]  # s/B where the curves are compared
+
+
+def prandtl(c, phi):
+    """Weightless soil, no surcharge: q_u = c N_c (reference §4.2)."""
+    nq = math.exp(math.pi * math.tan(phi)) * math.tan(math.pi / 4 + phi / 2) ** 2
+    return c * (nq - 1) / math.tan(phi)
+
+
+def read_probes(run_dir):
+    with open(f"{run_dir}/probes.csv") as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def window_mean(s, values, lo, hi):
+    mask = (s >= lo) & (s <= hi)
+    return float(np.mean(values[mask])) if mask.any() else float("nan")
+
+
+def binned(s, values, width):
+    """Means of `values` over consecutive settlement windows of `width` [m]."""
+    edges = np.arange(0.0, s.max() + width, width)
+    index = np.digitize(s, edges)
+    centres, means = [], []
+    for k in np.unique(index):
+        mask = index == k
+        centres.append(float(np.mean(s[mask])))
+        means.append(float(np.mean(values[mask])))
+    return np.array(centres), np.array(means)
+
+
+def read_frames(run_dir, spacing):
+    """Per VTU frame: time, mean pore pressure under the footing (volume-weighted over the points
+    that start at x0 <= 0.5, y0 >= 4.5) and the surface points' |p| (see the module doc)."""
+    pvd = f"{run_dir}/points.pvd"
+    if not os.path.exists(pvd):
+        return []
+    from vtk import vtkXMLUnstructuredGridReader
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    frames = []
+    for d in ET.parse(pvd).getroot().iter("DataSet"):
+        reader = vtkXMLUnstructuredGridReader()
+        reader.SetFileName(f"{run_dir}/{d.get('file')}")
+        reader.Update()
+        grid = reader.GetOutput()
+        data = grid.GetPointData()
+        if data.GetArray("pore_pressure") is None:
+            return []
+        xy = vtk_to_numpy(grid.GetPoints().GetData())[:, :2]
+        p = vtk_to_numpy(data.GetArray("pore_pressure"))
+        volume = vtk_to_numpy(data.GetArray("volume"))
+        x0 = xy - vtk_to_numpy(data.GetArray("displacement"))[:, :2]
+        under = (x0[:, 0] <= HALF_WIDTH) & (x0[:, 1] >= PLATE - HALF_WIDTH)
+        frame = {"time": float(d.get("timestep")),
+                 "p_under": float(np.sum(p[under] * volume[under]) / np.sum(volume[under]))}
+        if spacing is not None:
+            band = (x0[:, 1] >= PLATE - 2 * spacing) & (x0[:, 0] >= SURFACE_FROM)
+            depth = PLATE - x0[band, 1]
+            top = depth <= spacing
+            frame["top_points_p"] = np.abs(p[band][top])
+            strip = np.floor((x0[band, 0] - HALF_WIDTH - B) / (2 * spacing)).astype(int)
+            surface, top_mean = [], []
+            for k in np.unique(strip):
+                layers = []
+                for mask in (top, ~top):
+                    m = (strip == k) & mask
+                    v = volume[band][m]
+                    if v.sum() > 0:
+                        layers.append((np.sum(p[band][m] * v) / v.sum(), np.sum(depth[m] * v) / v.sum()))
+                if len(layers) == 2:
+                    (p1, d1), (p2, d2) = layers
+                    surface.append(abs(p1 - d1 * (p2 - p1) / (d2 - d1)))
+                    top_mean.append(abs(p1))
+            frame["surface_p"] = np.array(surface)
+            frame["top_strip_p"] = np.array(top_mean)
+        frames.append(frame)
+    return frames
+
+
+def analyse(case, run_dir, out_dir, spacing):
+    pr = read_probes(run_dir)
+    t = pr["time"]
+    s = -pr["footing_u_y"]  # footing settlement [m]
+    q = -pr["footing_y"] / HALF_WIDTH  # mean footing pressure [Pa]
+    momentum_rate = pr["footing_y"] + pr["base_y"]  # vertical equilibrium residual [N/m]
+    result = {"run": run_dir, "final_settlement_over_B": float(s[-1] / B)}
+    result["limit_pressure"] = window_mean(s / B, q, 0.48, 0.52)
+    result["pressure_at"] = {str(x): window_mean(s / B, q, x - 0.01, x + 0.01) for x in SETTLEMENTS}
+    # Inertia: |R_foot + R_base| / |R_foot| on settlement windows of 0.02 B.
+    centres, foot = binned(s, pr["footing_y"], 0.02 * B)
+    _, rate = binned(s, momentum_rate, 0.02 * B)
+    in_range = (centres / B >= 0.1) & (centres / B <= 0.5)
+    ratios = np.abs(rate[in_range]) / np.abs(foot[in_range])
+    result["inertia_ratio"] = float(ratios.max()) if ratios.size else float("nan")
+    raw = (s / B >= 0.1) & (s / B <= 0.5)
+    result["inertia_ratio_unaveraged_rms"] = float(
+        np.sqrt(np.mean(momentum_rate[raw] ** 2)) / np.mean(np.abs(pr["footing_y"][raw])))
+
+    frames = read_frames(run_dir, spacing)
+    frame_s = np.array([np.interp(f["time"], t, s) for f in frames])
+    frame_p = np.array([f["p_under"] for f in frames]) if frames else None
+    if frames:
+        result["pore_pressure_at"] = {str(x): float(np.interp(x * B, frame_s, frame_p))
+                                      for x in SETTLEMENTS}
+    if frames and spacing is not None:
+        worst = {"surface_pressure_ratio": 0.0, "top_layer_ratio": 0.0, "pointwise_ratio": 0.0}
+        for f, fs in zip(frames, frame_s):
+            if fs / B < 0.05 or f["surface_p"].size == 0:
+                continue
+            qf = np.interp(f["time"], t, q)
+            for key, values in (("surface_pressure_ratio", f["surface_p"]),
+                                ("top_layer_ratio", f["top_strip_p"]),
+                                ("pointwise_ratio", f["top_points_p"])):
+                worst[key] = max(worst[key], float(np.max(values)) / qf)
+        result.update(worst)
+
+    with open(f"{out_dir}/footing_{case}_load_settlement.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["settlement_m", "s_over_B", "footing_pressure_Pa",
+                    "pore_pressure_under_footing_Pa", "momentum_rate_over_footing_force"])
+        for i in range(len(t)):
+            p_under = f"{np.interp(s[i], frame_s, frame_p):.6e}" if frames else ""
+            ratio = momentum_rate[i] / pr["footing_y"][i] if pr["footing_y"][i] else 0.0
+            w.writerow([f"{s[i]:.6e}", f"{s[i] / B:.6e}", f"{q[i]:.6e}", p_under, f"{ratio:.6e}"])
+    return result, s, q, (frame_s, frame_p) if frames else None
+
+
+def psi_of(case):
+    m = re.fullmatch(r"psi_(m?)(\d+)", case)
+    return None if m is None else (-1 if m.group(1) else 1) * int(m.group(2))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--png", required=True)
+    ap.add_argument("--prandtl", action="store_true")
+    ap.add_argument("--spacing", type=float, default=None)
+    ap.add_argument("cases", nargs="+")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    report = {"cases": {}}
+    curves = {}
+    for item in a.cases:
+        case, run_dir = item.split("=", 1)
+        report["cases"][case], *curves[case] = analyse(case, run_dir, a.out, a.spacing)
+
+    qu = prandtl(COHESION, PHI)
+    if a.prandtl:
+        rows = {}
+        for case, r in report["cases"].items():
+            error = r["limit_pressure"] / qu - 1
+            rows[case] = {"limit_pressure": r["limit_pressure"], "relative_error": error,
+                          "pass": -0.05 <= error <= 0.15}
+        report["prandtl"] = {"q_u": qu, "cases": rows}
+
+    psis = sorted((psi_of(c), c) for c in report["cases"] if psi_of(c) is not None)
+    if len(psis) >= 2:
+        order = {}
+        for x in SETTLEMENTS:
+            key = str(x)
+            qs = [report["cases"][c]["pressure_at"][key] for _, c in psis]
+            ps = [report["cases"][c].get("pore_pressure_at", {}).get(key, float("nan"))
+                  for _, c in psis]
+            order[key] = {"psi": [p for p, _ in psis], "pressure": qs, "pore_pressure": ps,
+                          "pressure_nondecreasing_in_psi": all(b >= a_ for a_, b in zip(qs, qs[1:])),
+                          "pore_pressure_decreasing_in_psi": all(b < a_ for a_, b in zip(ps, ps[1:]))}
+        report["ordering"] = order
+
+    saturated = any(v[2] is not None and np.any(v[2][1] != 0) for v in curves.values())
+    fig, axes = plt.subplots(1, 2 if saturated else 1, figsize=(11 if saturated else 6.5, 4.6),
+                             squeeze=False)
+    ax = axes[0, 0]
+    for case, (s, q, p) in curves.items():
+        ax.plot(s / B, q / 1e3, lw=1.2, label=case.replace("psi_m", "psi = -").replace("psi_", "psi = "))
+    if a.prandtl:
+        ax.axhline(qu / 1e3, color="k", ls="--", lw=1, label=f"Prandtl c N_c = {qu / 1e3:.1f} kPa")
+        ax.axhspan(0.95 * qu / 1e3, 1.15 * qu / 1e3, color="0.85", zorder=0, label="-5% / +15%")
+        ax.axvline(0.5, color="0.5", lw=0.8, ls=":")
+    # Axis range from the 99.5th percentile, so that a short collapse burst (psi = -10 near
+    # s/B = 0.5) does not flatten the other curves; the CSV keeps every value.
+    top = max([np.percentile(q, 99.5) for s, q, p in curves.values()] + [1.15 * qu if a.prandtl else 0])
+    ax.set_ylim(-0.05 * top / 1e3, 1.1 * top / 1e3)
+    ax.set_xlabel("settlement s / B")
+    ax.set_ylabel("mean footing pressure q [kPa]")
+    ax.set_title("load-settlement")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    if saturated:
+        ax = axes[0, 1]
+        for case, (s, q, p) in curves.items():
+            if p is not None:
+                ax.plot(p[0] / B, p[1] / 1e3, "o-", ms=3, lw=1.2, label=case)
+        ax.set_xlabel("settlement s / B")
+        ax.set_ylabel("mean pore pressure under the footing [kPa]")
+        ax.set_title("pore pressure, x0 <= B/2 and depth <= B/2")
+        ax.axhline(0, color="k", lw=0.6)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(a.png, dpi=110)
+    print(json.dumps(report))
+
+
+if __name__ == "__main__":
+    main()
