@@ -6,7 +6,9 @@
 # A case script is sourced with: $otmsoil (the binary), $root, $here (validation/),
 # $results (scratch output), $py (Debian's python3) and the function
 #   row CASE QUANTITY ERROR TOLERANCE SECONDS
-# which records one table row (pass when ERROR <= TOLERANCE).
+# which records one table row (pass when ERROR <= TOLERANCE), and
+#   row_min CASE QUANTITY VALUE MINIMUM SECONDS
+# for a lower bound (pass when VALUE >= MINIMUM; the tolerance column shows ">= MINIMUM").
 set -euo pipefail
 build=${1:-build}
 tier=${2:-validate}
@@ -25,6 +27,12 @@ row() {  # case quantity error tolerance seconds
   pass=$($py -c "print('pass' if float('$3') <= float('$4') else 'FAIL')")
   rows+=("| $1 | $2 | $3 | $4 | $pass | $5 |")
   echo "validate: $1: $2 = $3 (tolerance $4): $pass"
+}
+row_min() {  # case quantity value minimum seconds
+  local pass
+  pass=$($py -c "print('pass' if float('$3') >= float('$4') else 'FAIL')")
+  rows+=("| $1 | $2 | $3 | >= $4 | $pass | $5 |")
+  echo "validate: $1: $2 = $3 (minimum $4): $pass"
 }
 plot() { plots+=("[$1]($1)"); }  # a PNG under validation/, listed above the table
 

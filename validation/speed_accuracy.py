@@ -11,15 +11,13 @@ output keys that make the run cheap and comparable), an error function
 error(run_dir, scene_path) -> float, and optionally prepare(scene_path, h, work_dir) -> the
 scene to run (for cases whose probes depend on the mesh). An oracle script that follows the
 validation/terzaghi.py convention (`oracle.py RUN_DIR SCENE.json OUT.png [ARGS]` printing one
-JSON line) plugs in with script_error; the ZCB P4 column of validation/zcb.py (probes at every
-point of the first cell column, rewritten for each h by `zcb.py --refine`) is, for example:
+JSON line) plugs in with script_error, as the ZCB P4 column of validation/zcb.py does (probes
+at every point of the first cell column, rewritten for each h by `zcb.py --refine`).
 
-    "zcb_p4": Case("input/zcb_p4.json", lambda h: {"output.vtu": "false"},
-                   script_error("zcb.py", "max_error", ["P4"]),
-                   spacings=[0.5, 0.25, 0.125], spacings_full=[0.5, 0.25, 0.125, 0.0625],
-                   prepare=script_scene("zcb.py")),
+Cases: terzaghi (reference §1; h = 0.1, 0.05, 0.025, full adds 0.0125) and zcb_p4 (reference §2,
+zone III; h = 0.5, 0.25, 0.125, full adds 0.0625). The chart has one panel per case.
 
-usage: /usr/bin/python3 validation/speed_accuracy.py [--tier validate|full] [--cases terzaghi]
+usage: /usr/bin/python3 validation/speed_accuracy.py [--tier validate|full] [--cases terzaghi,zcb_p4]
            [--otmsoil build/bin/otmsoil] [--results DIR] [--png-dir validation]
 """
 import argparse
@@ -113,7 +111,16 @@ CASES = {
                      lambda h: {"geometry.spacing": h, "geometry.width": 2 * h, "time.end": 4.05,
                                 "output.interval": 0.05, "output.probe_every": 1000},
                      terzaghi_error, spacings=[0.1, 0.05, 0.025], spacings_full=[0.1, 0.05, 0.025, 0.0125]),
+    # ZCB P4 (reference §2, zone III): max over the §2.4 table depths of abs(abs(p) - abs(p)_uw)/q,
+    # from the probes at every point of the first cell column (zcb.py --refine rewrites them for
+    # each h; the column is two cells wide).
+    "zcb_p4": Case("input/zcb_p4.json", lambda h: {"output.vtu": "false"},
+                   script_error("zcb.py", "max_error", ["P4"]),
+                   spacings=[0.5, 0.25, 0.125], spacings_full=[0.5, 0.25, 0.125, 0.0625],
+                   prepare=script_scene("zcb.py")),
 }
+ERROR_LABELS = {"terzaghi": "max over T_v of RMS (p - p_ref)/p0",
+                "zcb_p4": "max over table depths of abs(abs(p) - abs(p)_uw)/q"}
 
 
 def sweep(full, case):
@@ -156,8 +163,9 @@ def main():
     otm_runs.write_csv(f"{a.png_dir}/speed_accuracy.csv", rows)
 
     result = {}
-    fig, ax = plt.subplots(figsize=(7.5, 5))
-    for name in a.cases.split(","):
+    names = a.cases.split(",")
+    fig, axes = plt.subplots(1, len(names), figsize=(7.5 * len(names), 5), squeeze=False)
+    for name, ax in zip(names, axes[0]):
         r = [x for x in rows if x["case"] == name and x["status"] == "completed"]
         for gamma, marker in ((0.8, "o"), (1.8, "s"), (4.0, "^")):
             for cfl, fill in ((0.5, "none"), (0.8, None), (0.95, "none")):
@@ -190,11 +198,12 @@ def main():
                         "error_at_equal_time": at_equal_time, "equal_cpu_seconds": float(np.exp(t_ref)),
                         "best_gamma": float(best),
                         "finest_error": float(e[0]) if len(e) else float("nan")}
-    ax.set_xlabel("CPU time per run [s] (1 thread; = wall time on an idle machine)")
-    ax.set_ylabel("error (Terzaghi: max over T_v of RMS (p - p_ref)/p0)")
-    ax.set_title("Speed against accuracy: " + ", ".join(
-        f"{n}: order {v['order']:.2f}, best gamma {v['best_gamma']:g}" for n, v in result.items()))
-    ax.legend(fontsize=6)
+        ax.set_xlabel("CPU time per run [s] (1 thread; = wall time on an idle machine)")
+        ax.set_ylabel(f"error ({ERROR_LABELS.get(name, name)})")
+        v = result[name]
+        ax.set_title(f"Speed against accuracy, {name}: order {v['order']:.2f} in h, "
+                     f"best gamma {v['best_gamma']:g}", fontsize=9)
+        ax.legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(f"{a.png_dir}/speed_accuracy.png", dpi=110)
     print(json.dumps(result))

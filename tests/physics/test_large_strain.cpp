@@ -141,23 +141,25 @@ TEST(LargeStrainConsolidation, OracleReproducesReferenceValues) {
   EXPECT_NEAR(step.settlement(t), (1.0 - std::exp(-1.0)) * terzaghi_degree(0.1), 1e-4);
 }
 
-// The transient finite-strain oracle of §3.2 with input/large_strain_transient.json (hencky_cauchy,
-// k = k0 J^2, k0 = 2e-3 m/s, K_w = 100 D, 41 nodes over H = 1 m, two cells wide) at m_v q = 0.1.
-// (At m_v q = 1, the value the reference tabulates, the run is unstable in the current solver; see
-// the scene's comment.) The tolerances separate the large-strain answer from the small-strain
-// one (settlement q H / D U: 0.047 s_inf off at T_v = 1) and from constant k (0.04 s_inf at
-// T_v = 0.5). K_w = 100 D changes the result by about 1% (storage n0 / K_w = 0.0075 m_v).
-TEST(LargeStrainConsolidation, TransientMatchesFiniteStrainSolution) {
-  const double D = 43e6, q = 0.1 * D, H = 1.0;
-  const Scene scene =
-      load_scene(test::source_path("input/large_strain_transient.json"),
-                 {"geometry.width=0.05", "output.vtu=false", "output.probes=null",
-                  "loads.0.traction=[0," + std::to_string(-q) + "]", "time.end=0.125"});
+namespace {
+
+struct TransientErrors {
+  std::vector<double> pressure, settlement;  // at each T_v; -1 if the run never got there
+};
+
+// Runs input/large_strain_transient.json at load m_v q with `overrides` and measures, at each
+// T_v (the frame at or after t = t_r / 2 + T_v H^2 / c_v0), max over the points of
+// |p - p_ref| / q (points at their Lagrangian depth) and |s - s_ref| / s_inf (top nodes).
+TransientErrors run_transient(double mvq, std::vector<std::string> overrides,
+                              const std::vector<double>& Tv, const std::string& scratch) {
+  const double D = 43e6, q = mvq * D, H = 1.0;
+  overrides.insert(overrides.end(), {"output.vtu=false", "output.probes=null",
+                                     "loads.0.traction=[0," + std::to_string(-q) + "]"});
+  const Scene scene = load_scene(test::source_path("input/large_strain_transient.json"), overrides);
   const double k0 = scene.water.permeability, ramp = scene.loads.at(0).time_function.duration;
   const XieLeo ref{q, 1.0 / D, k0 * D / 9810.0, H, ramp};
-  const double s_inf = H * (1.0 - std::exp(-0.1));
-  const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
-  std::vector<double> pressure_error(Tv.size(), -1.0), settlement_error(Tv.size(), -1.0);
+  const double s_inf = H * (1.0 - std::exp(-mvq));
+  TransientErrors e{std::vector<double>(Tv.size(), -1.0), std::vector<double>(Tv.size(), -1.0)};
   std::size_t next = 0;
   auto observer = [&](const Model& m) {
     if (next >= Tv.size() || m.time < ramp / 2 + Tv[next] * H * H / ref.cv) return;
@@ -171,18 +173,57 @@ TEST(LargeStrainConsolidation, TransientMatchesFiniteStrainSolution) {
     for (std::size_t a = 0; a < m.nodes.count; ++a) {
       if (m.nodes.y0[a] > H - 1e-9) settlement -= m.nodes.uy[a], ++top;
     }
-    pressure_error[next] = worst;
-    settlement_error[next] = std::abs(settlement / top - ref.settlement(m.time)) / s_inf;
+    e.pressure[next] = worst;
+    e.settlement[next] = std::abs(settlement / top - ref.settlement(m.time)) / s_inf;
     ++next;
   };
-  const RunResult r = test::run_quiet(scene, test::temp_dir("large_strain_transient"), observer);
-  ASSERT_EQ(r.exit_code, 0) << r.message;
-  ASSERT_EQ(next, Tv.size());
+  const RunResult r = test::run_quiet(scene, test::temp_dir(scratch), observer);
+  EXPECT_EQ(r.exit_code, 0) << r.message;
+  EXPECT_EQ(next, Tv.size());
   for (std::size_t i = 0; i < Tv.size(); ++i) {
     std::printf(
-        "Xie-Leo m_v q = 0.1, T_v = %.1f: max |p - p_ref| / q = %.4f, |s - s_ref| / s_inf = %.4f\n",
-        Tv[i], pressure_error[i], settlement_error[i]);
-    EXPECT_LE(pressure_error[i], 0.03) << "T_v = " << Tv[i];
-    EXPECT_LE(settlement_error[i], 0.02) << "T_v = " << Tv[i];
+        "Xie-Leo m_v q = %g, T_v = %.1f: max |p - p_ref| / q = %.4f, |s - s_ref| / s_inf = %.4f\n",
+        mvq, Tv[i], e.pressure[i], e.settlement[i]);
   }
+  return e;
+}
+
+void expect_within_reference_tolerances(const TransientErrors& e, const std::vector<double>& Tv) {
+  for (std::size_t i = 0; i < Tv.size(); ++i) {
+    EXPECT_GE(e.pressure[i], 0.0) << "T_v = " << Tv[i] << " not reached";
+    EXPECT_LE(e.pressure[i], 0.03) << "T_v = " << Tv[i];  // reference §3.2
+    EXPECT_LE(e.settlement[i], 0.02) << "T_v = " << Tv[i];
+  }
+}
+
+}  // namespace
+
+// The transient finite-strain oracle of §3.2 with input/large_strain_transient.json (hencky_cauchy,
+// k = k0 J^2, k0 = 2e-3 m/s, K_w = 100 D, 41 nodes over H = 1 m, two cells wide between smooth
+// walls) at m_v q = 0.1. The tolerances separate the large-strain answer from the small-strain
+// one (settlement q H / D U: 0.047 s_inf off at T_v = 1) and from constant k (0.04 s_inf at
+// T_v = 0.5). K_w = 100 D changes the result by about 1% (storage n0 / K_w = 0.0075 m_v).
+TEST(LargeStrainConsolidation, TransientMatchesFiniteStrainSolution) {
+  const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
+  expect_within_reference_tolerances(
+      run_transient(0.1, {"geometry.width=0.05", "time.end=0.125"}, Tv, "large_strain_transient"),
+      Tv);
+}
+
+// The same at m_v q = 1, the load of the §3.2 table (the column ends at J = e^-1, s = 0.632 H),
+// as a strictly one-dimensional column: one cell wide with the left and right sides tied (a
+// laterally periodic, i.e. infinite, layer: the oedometer of §3.2), 81 nodes over H.
+// Between walls (u_x = 0, u_y free) the same run is unstable at m_v q >= 0.25: the nodes of a
+// row drift apart in u_y from the drained top (a mode u_y(x) that the 1D solution does not
+// have), see input/large_strain_transient.json. With the sides tied the run is stable and
+// converges: max |p - p_ref| / q = 0.042 at h = 0.025 m and 0.024 at h = 0.0125 m (at T_v = 1,
+// the second point below the drained top), |s - s_ref| / s_inf = 0.006.
+TEST(LargeStrainConsolidation, TransientMatchesFiniteStrainSolutionAtUnitMvQ) {
+  const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
+  expect_within_reference_tolerances(
+      run_transient(1.0,
+                    {"geometry.spacing=0.0125", "geometry.width=0.0125",
+                     "tied=[[\"left\",\"right\"]]", "time.end=0.125"},
+                    Tv, "large_strain_transient_unit"),
+      Tv);
 }

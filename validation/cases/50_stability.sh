@@ -15,8 +15,9 @@ plot stability_smoothing.png
 # (a) The power iteration converges to omega_max from below, so its dt_crit may overshoot the
 # true limit slightly (measured: by up to 0.5% at gamma = 4, none at 0.8 and 1.8): the estimate
 # must be within 2% of the bisected limit on both sides, so that cfl <= 0.95 is safe.
-row "Stability" "dt_crit / dt_stable - 1 (overshoot of the estimate, worst gamma and h)" \
-  "$($py -c "print('%.4g' % (1 / $(json_get "$json" dt min_ratio) - 1))")" 0.02 $((t1 - t0))
+# The first bound is dt_stable / dt_crit >= 1 / 1.02 = 0.9804 (a lower bound: row_min).
+row_min "Stability" "dt_stable / dt_crit (worst gamma and h; below 1: the estimate overshoots)" \
+  "$(json_get "$json" dt min_ratio)" 0.9804 $((t1 - t0))
 row "Stability" "dt_unstable / dt_crit - 1 (bound on the conservatism of the estimate)" \
   "$($py -c "print('%.4g' % ($(json_get "$json" dt max_ratio_unstable) - 1))")" 0.02 $((t1 - t0))
 # (b) Explicit drag is stable only for alpha dt <= 2; the two implicit treatments never stop.
@@ -24,6 +25,9 @@ row "Drag" "explicit drag: largest alpha dt that ran stably" \
   "$(json_get "$json" drag explicit_max_stable_alpha_dt)" 2 $((t1 - t0))
 row "Drag" "explicit drag: smallest alpha dt stopped by the guard (grid: 1.28, 2.14, 6.4)" \
   "$(json_get "$json" drag explicit_fails_at_alpha_dt)" 2.2 $((t1 - t0))
+# ... and not before the theoretical limit alpha dt = 2 (reference §6.3).
+row_min "Drag" "explicit drag: smallest alpha dt stopped by the guard, lower bound" \
+  "$(json_get "$json" drag explicit_fails_at_alpha_dt)" 2 $((t1 - t0))
 row "Drag" "trapezoidal + backward Euler: guard stops up to alpha dt = 6e3" \
   "$(json_get "$json" drag implicit_failures)" 0 $((t1 - t0))
 row "Drag" "backward Euler: flicker (flux spectrum above omega dt = 2.2)" \
