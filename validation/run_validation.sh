@@ -90,7 +90,7 @@ done
 {
   echo "# Validation results (make $([[ $tier == validate ]] && echo validate || echo validate-full))"
   echo
-  echo "Written on $(date -u +%Y-%m-%d) by \`validation/run_validation.sh build $tier\` ($(nproc) cores,"
+  echo "Written on $(date -u +%Y-%m-%d) by \`validation/run_validation.sh build $tier\` ($(nproc --all) cores,"
   echo "load average $(cut -d' ' -f1-3 /proc/loadavg) at the end). Total run time"
   echo "${total} s: the sum of the case run times (each case's time is in its rows)."
   echo "Plots: $(IFS=,; echo "${plots[*]}" | sed 's/,/, /g')."

@@ -34,7 +34,7 @@ footing_drained() {  # spacing
   row "$label" "abs(q(s/B = 0.5) / 1483.5 kPa - 1.05)" \
     "$($py -c "import json,sys; print('%.4g' % abs(json.loads(sys.argv[1])['prandtl']['cases']['drained_h$tag']['relative_error'] - 0.05))" "$json")" \
     0.10 $((t1 - t0))
-  row "$label" "inertia |R_foot + R_base| / |R_foot|" \
+  row "$label" "inertia abs(R_foot + R_base) / abs(R_foot)" \
     "$(json_get "$json" cases "drained_h$tag" inertia_ratio)" 0.01 $((t1 - t0))
 }
 
@@ -59,9 +59,9 @@ print(0 if all(o[k]['pressure_nondecreasing_in_psi'] and o[k]['pore_pressure_dec
   row "Footing saturated ($label)" "psi ordering of q and p at s/B = 0.3, 0.4, 0.5 (0 = ordered)" \
     "$ordered" 0 $((t1 - t0))
   for psi in m10 0 10 20; do
-    row "Footing saturated ($label)" "psi_$psi inertia |R_foot + R_base| / |R_foot|" \
+    row "Footing saturated ($label)" "psi_$psi inertia abs(R_foot + R_base) / abs(R_foot)" \
       "$(json_get "$json" cases "psi_$psi" inertia_ratio)" 0.01 $((t1 - t0))
-    row "Footing saturated ($label)" "psi_$psi max |p| / q extrapolated to the surface, x0 >= 2.5 m" \
+    row "Footing saturated ($label)" "psi_$psi max abs(p) / q extrapolated to the surface, x0 >= 2.5 m" \
       "$(json_get "$json" cases "psi_$psi" surface_pressure_ratio)" 0.02 $((t1 - t0))
   done
 }
