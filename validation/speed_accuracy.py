@@ -109,7 +109,10 @@ CASES = {
     # Two cells wide, to T_v = 0.5 (t = t_r/2 + 0.5 H^2/c_v = 4.0 s), a frame every 0.05 s.
     "terzaghi": Case("input/terzaghi.json",
                      lambda h: {"geometry.spacing": h, "geometry.width": 2 * h, "time.end": 4.05,
-                                "output.interval": 0.05, "output.probe_every": 1000},
+                                "output.interval": 0.05, "output.probe_every": 1000,
+                                # the probes on the centre line of the narrower columns
+                                "output.probes.0.point": [h, 0.0],
+                                "output.probes.1.point": [h, 1.0]},
                      terzaghi_error, spacings=[0.1, 0.05, 0.025], spacings_full=[0.1, 0.05, 0.025, 0.0125]),
     # ZCB P4 (reference §2, zone III): max over the §2.4 table depths of abs(abs(p) - abs(p)_uw)/q,
     # from the probes at every point of the first cell column (zcb.py --refine rewrites them for
