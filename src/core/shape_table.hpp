@@ -32,8 +32,10 @@ struct PointGradient {
   double div_w = 0.0;
 };
 
-inline PointGradient point_gradient(const ShapeTable& s, std::size_t p, const double* ux,
-                                    const double* uy, const double* wx, const double* wy) {
+// grad u and div w at point p; WithWater = false (dry single-phase runs) skips div w.
+template <bool WithWater>
+inline PointGradient point_gradient_of(const ShapeTable& s, std::size_t p, const double* ux,
+                                       const double* uy, const double* wx, const double* wy) {
   PointGradient g;
   for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
     const int a = s.node[e];
@@ -42,24 +44,20 @@ inline PointGradient point_gradient(const ShapeTable& s, std::size_t p, const do
     g.xy += ux[a] * ny;
     g.yx += uy[a] * nx;
     g.yy += uy[a] * ny;
-    g.div_w += wx[a] * nx + wy[a] * ny;
+    if constexpr (WithWater) g.div_w += wx[a] * nx + wy[a] * ny;
   }
   return g;
+}
+
+inline PointGradient point_gradient(const ShapeTable& s, std::size_t p, const double* ux,
+                                    const double* uy, const double* wx, const double* wy) {
+  return point_gradient_of<true>(s, p, ux, uy, wx, wy);
 }
 
 // grad u alone (dry single-phase runs: no w field).
 inline PointGradient point_gradient_u(const ShapeTable& s, std::size_t p, const double* ux,
                                       const double* uy) {
-  PointGradient g;
-  for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
-    const int a = s.node[e];
-    const double nx = s.dNdx[e], ny = s.dNdy[e];
-    g.xx += ux[a] * nx;
-    g.xy += ux[a] * ny;
-    g.yx += uy[a] * nx;
-    g.yy += uy[a] * ny;
-  }
-  return g;
+  return point_gradient_of<false>(s, p, ux, uy, nullptr, nullptr);
 }
 
 // Gather at node a of point resultants S (symmetric, per point: xx, yy, xy) and P (scalar)
@@ -69,31 +67,32 @@ struct NodeGather {
   double ux = 0.0, uy = 0.0, wx = 0.0, wy = 0.0;
 };
 
-inline NodeGather gather_resultants(const ShapeTable& s, std::size_t a, const double* sxx,
-                                    const double* syy, const double* sxy, const double* p) {
+template <bool WithWater>
+inline NodeGather gather_of(const ShapeTable& s, std::size_t a, const double* sxx,
+                            const double* syy, const double* sxy, const double* p) {
   NodeGather g;
   for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
     const int e = s.node_entry[k], i = s.node_entry_point[k];
     const double nx = s.dNdx[e], ny = s.dNdy[e];
     g.ux += sxx[i] * nx + sxy[i] * ny;
     g.uy += sxy[i] * nx + syy[i] * ny;
-    g.wx += p[i] * nx;
-    g.wy += p[i] * ny;
+    if constexpr (WithWater) {
+      g.wx += p[i] * nx;
+      g.wy += p[i] * ny;
+    }
   }
   return g;
+}
+
+inline NodeGather gather_resultants(const ShapeTable& s, std::size_t a, const double* sxx,
+                                    const double* syy, const double* sxy, const double* p) {
+  return gather_of<true>(s, a, sxx, syy, sxy, p);
 }
 
 // The u part of gather_resultants alone (dry single-phase runs): wx = wy = 0.
 inline NodeGather gather_stress(const ShapeTable& s, std::size_t a, const double* sxx,
                                 const double* syy, const double* sxy) {
-  NodeGather g;
-  for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
-    const int e = s.node_entry[k], i = s.node_entry_point[k];
-    const double nx = s.dNdx[e], ny = s.dNdy[e];
-    g.ux += sxx[i] * nx + sxy[i] * ny;
-    g.uy += sxy[i] * nx + syy[i] * ny;
-  }
-  return g;
+  return gather_of<false>(s, a, sxx, syy, sxy, nullptr);
 }
 
 }  // namespace otm
