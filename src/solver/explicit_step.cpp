@@ -256,7 +256,7 @@ SymTensor point_kirchhoff_stress(Model& m, long i) {
   const Tensor2 f{p.dFxx[i], p.dFxy[i], p.dFyx[i], p.dFyy[i]};
   PlasticState state{
       {p.be_xx[i], p.be_yy[i], p.be_zz[i], p.be_xy[i]}, p.cohesion[i], p.plastic_strain[i]};
-  const SymTensor trial_b = push_forward_elastic_b(f, state.elastic_b);
+  const SymTensor previous_b = state.elastic_b;
   ReturnMode mode = ReturnMode::elastic;
   const SymTensor tau = advance_state(m.material, f, state, &mode);
   p.be_xx[i] = state.elastic_b.xx;
@@ -271,6 +271,8 @@ SymTensor point_kirchhoff_stress(Model& m, long i) {
   double dissipation = 0.0;
   if (mode != ReturnMode::elastic) {
     // delta eps^p = eps_tr - eps^e_{k+1} (coaxial, reference §7.1 step 7).
+    // The trial state is recomputed only for the (few) plastic points of the step.
+    const SymTensor trial_b = push_forward_elastic_b(f, previous_b);
     const SymTensor e_tr = log_strain_of_b(trial_b), e = log_strain_of_b(state.elastic_b);
     const SymTensor plastic{e_tr.xx - e.xx, e_tr.yy - e.yy, e_tr.zz - e.zz, e_tr.xy - e.xy};
     dissipation = p.volume0[i] * double_contraction(tau, plastic);
