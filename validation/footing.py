@@ -17,7 +17,13 @@ interpolated in settlement), (R_foot + R_base) / R_foot) and prints one JSON doc
                                      settlement (vertical equilibrium: with no body force and no
                                      other vertical support, R_foot + R_base is the rate of the
                                      total vertical momentum, i.e. the inertia force)
-  cases.<CASE>.surface_pressure_ratio  max over VTU frames with s/B >= 0.05 of |p_s| / q: the
+  cases.<CASE>.collapse_s_over_B     the first s/B at which q falls below half its largest value
+                                     so far (a load collapse: the contractant psi = -10 soil under
+                                     the footing reaches the cone's apex, where the pore pressure
+                                     takes the whole load), null if q never does
+  cases.<CASE>.surface_pressure_ratio  max over VTU frames with s/B >= 0.05 of |p_s| / q_peak,
+                                     q_peak the largest q so far (the same as q until a collapse;
+                                     after one, q -> 0 is no measure of the load): the
                                      material points starting at x0 >= 0.5 + 2B = 2.5 m (two
                                      footing widths from its edge, beyond most of the Prandtl
                                      mechanism) are grouped in strips of
@@ -26,9 +32,11 @@ interpolated in settlement), (R_foot + R_base) / R_foot) and prints one JSON doc
                                      layer below (5 - 2H <= y0 < 5 - H); p_s is the linear
                                      extrapolation of the two layers' volume-weighted mean
                                      pressures (at their mean depths) to the surface
-  cases.<CASE>.top_layer_ratio       the same maximum of |top-layer strip mean| / q, and
-  cases.<CASE>.pointwise_ratio       of |p| / q over the single top-layer points (these carry a
-                                     sign-alternating pressure mode with zero local mean)
+  cases.<CASE>.top_layer_ratio       the same maximum of |top-layer strip mean| / q_peak, and
+  cases.<CASE>.pointwise_ratio       of |p| / q_peak over the single top-layer points (these carry
+                                     a sign-alternating pressure mode with zero local mean)
+  cases.<CASE>.surface_pressure_ratio_current_q  surface_pressure_ratio divided by the current q
+                                     instead (larger after a collapse)
   cases.<CASE>.pressure_at / pore_pressure_at   q and the mean p under the footing at s/B = 0.1
                                      ... 0.5 (q: mean over s/B +- 0.01; p: interpolated)
   prandtl (with --prandtl): q_u, the limit pressure's relative error, pass within +15% / -5%
@@ -155,6 +163,11 @@ def analyse(case, run_dir, out_dir, spacing):
     result["inertia_ratio_unaveraged_rms"] = float(
         np.sqrt(np.mean(momentum_rate[raw] ** 2)) / np.mean(np.abs(pr["footing_y"][raw])))
 
+    running_max = np.maximum.accumulate(q)
+    collapsed = np.nonzero((q < 0.5 * running_max) & (s / B >= 0.05))[0]
+    collapse_s = float(s[collapsed[0]]) if collapsed.size else None
+    result["collapse_s_over_B"] = collapse_s / B if collapse_s is not None else None
+
     frames = read_frames(run_dir, spacing)
     frame_s = np.array([np.interp(f["time"], t, s) for f in frames])
     frame_p = np.array([f["p_under"] for f in frames]) if frames else None
@@ -166,11 +179,14 @@ def analyse(case, run_dir, out_dir, spacing):
         for f, fs in zip(frames, frame_s):
             if fs / B < 0.05 or f["surface_p"].size == 0:
                 continue
-            qf = np.interp(f["time"], t, q)
+            q_peak = np.interp(f["time"], t, running_max)
             for key, values in (("surface_pressure_ratio", f["surface_p"]),
                                 ("top_layer_ratio", f["top_strip_p"]),
                                 ("pointwise_ratio", f["top_points_p"])):
-                worst[key] = max(worst[key], float(np.max(values)) / qf)
+                worst[key] = max(worst[key], float(np.max(values)) / q_peak)
+            worst["surface_pressure_ratio_current_q"] = max(
+                worst.get("surface_pressure_ratio_current_q", 0.0),
+                float(np.max(f["surface_p"])) / np.interp(f["time"], t, q))
         result.update(worst)
 
     with open(f"{out_dir}/footing_{case}_load_settlement.csv", "w", newline="") as f:

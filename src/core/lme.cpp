@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -187,6 +188,7 @@ Newton newton(const double* dx, const double* dy, int count, double beta, double
 struct Solution {
   Outcome outcome;
   int iterations;
+  double inverse_metric_trace = 0.0;  // tr J^-1, J = sum p_a d_a (x) d_a [1/m^2]
 };
 
 Solution solve_lme(double x, double y, const double* nx, const double* ny, int count,
@@ -258,7 +260,7 @@ Solution solve_lme(double x, double y, const double* nx, const double* ny, int c
   }
   lambda[0] = lx;
   lambda[1] = ly;
-  return {Outcome::converged, iterations};
+  return {Outcome::converged, iterations, ixx + iyy};
 }
 
 const char* describe(Outcome outcome) {
@@ -286,6 +288,113 @@ struct ReconnectScratch {
 ReconnectScratch& reconnect_scratch() {
   static thread_local ReconnectScratch scratch;
   return scratch;
+}
+
+// The fallback of compute_shape_table: each failed point is solved again over the union of
+// its radius neighbours and its previous neighbours, then the CSR arrays are rebuilt with the
+// longer lists (serial; it happens at a few points of a few steps).
+void retry_with_previous_neighbours(Points& points, const Nodes& nodes, const LmeSettings& settings,
+                                    const std::vector<std::size_t>& failed,
+                                    const std::vector<Outcome>& failed_why, bool have_previous,
+                                    ShapeTable& table) {
+  const std::size_t np = points.count;
+  std::vector<std::size_t> order(failed.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return failed[a] < failed[b]; });
+  // A failed build leaves no connectivity behind: the next call starts afresh.
+  const auto invalidate = [&table] {
+    table.offset.clear();
+    table.node.clear();
+  };
+  if (!have_previous) {
+    const std::size_t p = failed[order.front()];
+    invalidate();
+    throw LmeFailure(p, points.x[p], points.y[p], describe(failed_why[order.front()]));
+  }
+
+  struct Retry {
+    std::vector<int> node;
+    std::vector<double> N, dNdx, dNdy;
+  };
+  std::vector<Retry> retries(order.size());
+  std::vector<std::size_t> points_retried(order.size());
+  std::vector<double> nx, ny;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t p = failed[order[k]];
+    points_retried[k] = p;
+    Retry& r = retries[k];
+    const int* radius_begin = table.node.data() + table.offset[p];
+    const int* radius_end = radius_begin + (table.offset[p + 1] - table.offset[p]);
+    const int* old_begin = table.previous_node.data() + table.previous_offset[p];
+    const int* old_end = table.previous_node.data() + table.previous_offset[p + 1];
+    std::set_union(radius_begin, radius_end, old_begin, old_end, std::back_inserter(r.node));
+    const int count = static_cast<int>(r.node.size());
+    nx.resize(r.node.size());
+    ny.resize(r.node.size());
+    for (int i = 0; i < count; ++i) {
+      nx[i] = nodes.x[r.node[i]];
+      ny[i] = nodes.y[r.node[i]];
+    }
+    r.N.resize(r.node.size());
+    r.dNdx.resize(r.node.size());
+    r.dNdy.resize(r.node.size());
+    double lambda[2] = {points.lambda_x[p], points.lambda_y[p]};
+    const Solution s = solve_lme(points.x[p], points.y[p], nx.data(), ny.data(), count, settings,
+                                 lambda, r.N.data(), r.dNdx.data(), r.dNdy.data());
+    if (s.outcome != Outcome::converged) {
+      invalidate();
+      throw LmeFailure(
+          p, points.x[p], points.y[p],
+          std::string(describe(s.outcome)) + ", also with its previous step's neighbours added");
+    }
+    points.lambda_x[p] = lambda[0];
+    points.lambda_y[p] = lambda[1];
+    table.stiffest.note(static_cast<int>(p), s.inverse_metric_trace);
+  }
+
+  // Rebuild the CSR arrays with the longer lists of the retried points.
+  std::vector<int> offset(np + 1), node;
+  std::vector<double> N, dNdx, dNdy;
+  const std::size_t extra = [&] {
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < retries.size(); ++k) {
+      const std::size_t p = points_retried[k];
+      n += retries[k].node.size() - static_cast<std::size_t>(table.offset[p + 1] - table.offset[p]);
+    }
+    return n;
+  }();
+  if (table.node.size() + extra > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    invalidate();
+    throw std::length_error("compute_shape_table: too many table entries for int offsets");
+  }
+  node.reserve(table.node.size() + extra);
+  N.reserve(node.capacity());
+  dNdx.reserve(node.capacity());
+  dNdy.reserve(node.capacity());
+  std::size_t k = 0;
+  for (std::size_t p = 0; p < np; ++p) {
+    if (k < points_retried.size() && points_retried[k] == p) {
+      const Retry& r = retries[k++];
+      node.insert(node.end(), r.node.begin(), r.node.end());
+      N.insert(N.end(), r.N.begin(), r.N.end());
+      dNdx.insert(dNdx.end(), r.dNdx.begin(), r.dNdx.end());
+      dNdy.insert(dNdy.end(), r.dNdy.begin(), r.dNdy.end());
+    } else {
+      const int b = table.offset[p], e = table.offset[p + 1];
+      node.insert(node.end(), table.node.begin() + b, table.node.begin() + e);
+      N.insert(N.end(), table.N.begin() + b, table.N.begin() + e);
+      dNdx.insert(dNdx.end(), table.dNdx.begin() + b, table.dNdx.begin() + e);
+      dNdy.insert(dNdy.end(), table.dNdy.begin() + b, table.dNdy.begin() + e);
+    }
+    offset[p + 1] = static_cast<int>(node.size());
+  }
+  table.offset.swap(offset);
+  table.node.swap(node);
+  table.N.swap(N);
+  table.dNdx.swap(dNdx);
+  table.dNdy.swap(dNdy);
+  for (const std::size_t p : points_retried) table.extended_points.push_back(static_cast<int>(p));
 }
 
 }  // namespace
@@ -317,16 +426,27 @@ void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& se
   }
   search.update(nodes.x, nodes.y);
 
+  // Keep the previous build's connectivity for the fallback (a swap: no copy, no allocation).
+  const bool have_previous = table.points() == np && table.node.size() > 0;
+  table.previous_offset.swap(table.offset);
+  table.previous_node.swap(table.node);
+  if (!have_previous) {
+    table.previous_offset.clear();
+    table.previous_node.clear();
+  }
+  table.extended_points.clear();
+  table.stiffest = StiffestPoint{};
+
   table.offset.resize(np + 1);
   table.offset[0] = 0;
   bool too_many_entries = false;
-  std::size_t failed_point = np;  // lowest failing point, np if none
-  Outcome failure = Outcome::converged;
+  std::vector<std::size_t> failed;  // every failing point of pass 2
+  std::vector<Outcome> failed_why;
   const auto record_failure = [&](std::size_t p, Outcome why) {
 #pragma omp critical(otm_lme_failure)
-    if (p < failed_point) {
-      failed_point = p;
-      failure = why;
+    {
+      failed.push_back(p);
+      failed_why.push_back(why);
     }
   };
 
@@ -342,9 +462,9 @@ void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& se
     std::size_t end = np * (thread + 1) / threads;
     ReconnectScratch& scratch = reconnect_scratch();
     scratch.point_nodes.clear();
+    StiffestPoint thread_stiffest;
     for (std::size_t p = begin; p < end; ++p) {
       search.query(points.x[p], points.y[p], scratch.neighbours);
-      if (scratch.neighbours.empty()) record_failure(p, Outcome::no_neighbours);
       scratch.point_nodes.insert(scratch.point_nodes.end(), scratch.neighbours.begin(),
                                  scratch.neighbours.end());
       table.offset[p + 1] = static_cast<int>(scratch.neighbours.size());
@@ -381,26 +501,31 @@ void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& se
         scratch.ny[i] = nodes.y[a];
       }
       list += count;
-      if (count == 0) continue;
       double lambda[2] = {points.lambda_x[p], points.lambda_y[p]};
-      const Solution s =
-          solve_lme(points.x[p], points.y[p], scratch.nx.data(), scratch.ny.data(), count, settings,
-                    lambda, &table.N[first], &table.dNdx[first], &table.dNdy[first]);
+      const Solution s = solve_lme(points.x[p], points.y[p], scratch.nx.data(), scratch.ny.data(),
+                                   count, settings, lambda, table.N.data() + first,
+                                   table.dNdx.data() + first, table.dNdy.data() + first);
       if (s.outcome != Outcome::converged) {
         record_failure(p, s.outcome);
         continue;
       }
       points.lambda_x[p] = lambda[0];
       points.lambda_y[p] = lambda[1];
+      thread_stiffest.note(static_cast<int>(p), s.inverse_metric_trace);
+    }
+#pragma omp critical(otm_lme_stiffest)
+    if (thread_stiffest.point >= 0) {
+      table.stiffest.note(thread_stiffest.point, thread_stiffest.inverse_metric_trace);
     }
   }
   if (too_many_entries) {
+    table.offset.clear();
+    table.node.clear();
     throw std::length_error("compute_shape_table: too many table entries for int offsets");
   }
-  if (failed_point < np) {
-    throw LmeFailure(failed_point, points.x[failed_point], points.y[failed_point],
-                     describe(failure));
-  }
+  if (!failed.empty())
+    retry_with_previous_neighbours(points, nodes, settings, failed, failed_why, have_previous,
+                                   table);
   table.build_transpose(nodes.x.size());
 }
 

@@ -45,7 +45,13 @@ int lme_shape_functions(double x, double y, const double* nx, const double* ny, 
 // support radius and their LME functions at the current positions, into `table` (CSR and
 // transpose). Warm-starts from points.lambda_x/y and stores the new multipliers there.
 // Parallel over points; the result does not depend on the thread count.
-// Throws LmeFailure naming the first failing point.
+//
+// Fallback: a point that, in a badly distorted region, falls outside the convex hull of the
+// nodes within its support radius is retried with those nodes joined to its previous
+// neighbours. Phase 2 moved it by x_p = sum_a N_a x_a over exactly those previous neighbours
+// (N_a > 0, sum N_a = 1), so it lies inside their hull and the retry has a solution. The count
+// of such points is table.extended_points.
+// Throws LmeFailure naming the first point that fails even so (or on the first build).
 void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& search,
                          const LmeSettings& settings, ShapeTable& table);
 

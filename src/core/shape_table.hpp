@@ -6,6 +6,20 @@
 
 namespace otm {
 
+// The point with the largest tr J^-1 (see ShapeTable::stiffest), -1 if none.
+struct StiffestPoint {
+  double inverse_metric_trace = 0.0;  // [1/m^2]
+  int point = -1;
+
+  // Keeps the larger value; the lower point among equals, so the result is thread-independent.
+  void note(int p, double value) {
+    if (value > inverse_metric_trace || (value == inverse_metric_trace && p < point)) {
+      inverse_metric_trace = value;
+      point = p;
+    }
+  }
+};
+
 struct ShapeTable {
   // Point p owns entries [offset[p], offset[p+1]); node ids ascending within a point.
   std::vector<int> offset;
@@ -17,6 +31,18 @@ struct ShapeTable {
   std::vector<int> node_offset;
   std::vector<int> node_entry;
   std::vector<int> node_entry_point;
+
+  // The previous build's point -> node connectivity (offset, node), kept for the reconnect
+  // fallback of compute_shape_table, and the points of the last build that used it.
+  std::vector<int> previous_offset;
+  std::vector<int> previous_node;
+  std::vector<int> extended_points;
+
+  // The largest tr J^-1 over the points, J = sum_a N_a (x - x_a) (x) (x - x_a) the LME
+  // covariance, and its point. |grad N_a|^2 / N_a sums to tr J^-1, so (C / rho) tr J^-1 bounds
+  // the point's share of omega_max^2 (C the largest elastic modulus): it grows as a point nears
+  // the edge of its neighbours' hull, and the solver shrinks dt with it between estimates.
+  StiffestPoint stiffest;
 
   std::size_t points() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::size_t entries() const { return node.size(); }

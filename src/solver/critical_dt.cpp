@@ -1,5 +1,6 @@
 #include "solver/critical_dt.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -58,28 +59,23 @@ bool is_free(const Model& m, int d, std::size_t a) {
   return n.constraint[d][a] != Constraint::prescribed && n.mass_mixture[a] > 0.0;
 }
 
-}  // namespace
+constexpr int kLocalPowerIterations = 20;
 
-double CriticalTimeStep::estimate(const Model& m, int iterations) {
+// omega_max^2 by `iterations` power iterations on x (warm start; left as the last iterate).
+double power_iterations(const Model& m, std::array<Array, 4>& x, int iterations) {
   const Nodes& n = m.nodes;
   const std::size_t nn = n.count, np = m.points.count;
-  if (vector_[0].size() != nn) {
-    for (int d = 0; d < 4; ++d) {
-      vector_[d].resize(nn);
-      for (std::size_t a = 0; a < nn; ++a) vector_[d][a] = start_value(a, d);
-    }
-  }
   std::array<Array, 4> y;
   for (auto& v : y) v.assign(nn, 0.0);
   Array sxx(np), syy(np), sxy(np), sp(np);
 
   // x.M.x with the 2x2 block mass per node and direction, free dofs only.
-  auto mass_product = [&](const std::array<Array, 4>& x) {
+  auto mass_product = [&](const std::array<Array, 4>& v) {
     return ordered_sum(nn, [&](std::size_t a) {
       double sum = 0.0;
       for (int dir = 0; dir < 2; ++dir) {
-        const double u = is_free(m, dir, a) ? x[dir][a] : 0.0;
-        const double w = is_free(m, dir + 2, a) ? x[dir + 2][a] : 0.0;
+        const double u = is_free(m, dir, a) ? v[dir][a] : 0.0;
+        const double w = is_free(m, dir + 2, a) ? v[dir + 2][a] : 0.0;
         sum += n.mass_mixture[a] * u * u + 2.0 * n.mass_water[a] * u * w +
                n.mass_water_over_n[a] * w * w;
       }
@@ -93,21 +89,21 @@ double CriticalTimeStep::estimate(const Model& m, int iterations) {
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < count; ++a) {
       for (int d = 0; d < 4; ++d) {
-        if (!is_free(m, d, a)) vector_[d][a] = 0.0;
+        if (!is_free(m, d, a)) x[d][a] = 0.0;
       }
     }
-    const double norm = std::sqrt(mass_product(vector_));
+    const double norm = std::sqrt(mass_product(x));
     if (!(norm > 0.0)) break;
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < count; ++a) {
-      for (int d = 0; d < 4; ++d) vector_[d][a] /= norm;
+      for (int d = 0; d < 4; ++d) x[d][a] /= norm;
     }
-    apply_stiffness(m, vector_, y, sxx, syy, sxy, sp);
+    apply_stiffness(m, x, y, sxx, syy, sxy, sp);
     // Rayleigh quotient x.K.x / x.M.x (x is M-normalised).
     omega2 = ordered_sum(nn, [&](std::size_t a) {
       double sum = 0.0;
       for (int d = 0; d < 4; ++d) {
-        if (is_free(m, d, a)) sum += vector_[d][a] * y[d][a];
+        if (is_free(m, d, a)) sum += x[d][a] * y[d][a];
       }
       return sum;
     });
@@ -128,10 +124,43 @@ double CriticalTimeStep::estimate(const Model& m, int iterations) {
         } else if (fw) {
           zw = yw / mn;
         }
-        vector_[dir][a] = zu;
-        vector_[dir + 2][a] = zw;
+        x[dir][a] = zu;
+        x[dir + 2][a] = zw;
       }
     }
+  }
+  return omega2;
+}
+
+}  // namespace
+
+double CriticalTimeStep::estimate(const Model& m, int iterations, bool seed_at_stiffest_point) {
+  const std::size_t nn = m.nodes.count;
+  if (vector_[0].size() != nn) {
+    for (int d = 0; d < 4; ++d) {
+      vector_[d].resize(nn);
+      for (std::size_t a = 0; a < nn; ++a) vector_[d][a] = start_value(a, d);
+    }
+  }
+  double omega2 = power_iterations(m, vector_, iterations);
+
+  // A point near the edge of its neighbours' hull (shape_table.hpp, StiffestPoint) can carry a
+  // stiff local mode that the warm-started global iteration needs many more iterations to find.
+  // A second iteration starts from that point's shape function gradients alone; both Rayleigh
+  // quotients are lower bounds of omega_max^2, so the larger is kept.
+  const int p = m.shape.stiffest.point;
+  if (seed_at_stiffest_point && p >= 0) {
+    std::array<Array, 4> x;
+    for (auto& v : x) v.assign(nn, 0.0);
+    const ShapeTable& s = m.shape;
+    for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
+      const int a = s.node[e];
+      x[kUx][a] = s.dNdx[e] + s.dNdy[e];
+      x[kUy][a] = s.dNdy[e] - s.dNdx[e];
+      x[kWx][a] = s.dNdx[e];
+      x[kWy][a] = s.dNdy[e];
+    }
+    omega2 = std::max(omega2, power_iterations(m, x, kLocalPowerIterations));
   }
   dt_critical_ = omega2 > 0.0 ? 2.0 / std::sqrt(omega2) : 0.0;
   ++estimates_;

@@ -11,9 +11,10 @@ namespace otm {
 
 class CriticalTimeStep {
  public:
-  // Runs `iterations` power iterations, warm-started from the previous eigenvector.
+  // Runs `iterations` power iterations, warm-started from the previous eigenvector, and with
+  // seed_at_stiffest_point a second short one from the table's stiffest point.
   // Returns dt_crit [s] and remembers it.
-  double estimate(const Model& m, int iterations);
+  double estimate(const Model& m, int iterations, bool seed_at_stiffest_point = false);
   double last() const { return dt_critical_; }
   long estimates() const { return estimates_; }
 

@@ -175,6 +175,10 @@ void update_porosity(Points& points) {
 
 void reconnect(Model& m) {
   compute_shape_table(m.points, m.nodes, m.search, m.lme, m.shape);
+  if (!m.shape.extended_points.empty()) {
+    m.lme_extended_point_steps += static_cast<long>(m.shape.extended_points.size());
+    if (m.lme_first_extended_step < 0) m.lme_first_extended_step = m.step;
+  }
 }
 
 namespace {

@@ -90,6 +90,9 @@ struct Model {
 
   double time = 0.0;
   long step = 0;
+  // Point-steps that needed the reconnect fallback (lme.hpp), and the first step that did.
+  long lme_extended_point_steps = 0;
+  long lme_first_extended_step = -1;
 };
 
 Model build_model(const Scene& scene, const Discretisation& mesh);

@@ -28,6 +28,10 @@ namespace {
 
 constexpr int kFirstPowerIterations = 60;
 constexpr int kUpdatePowerIterations = 10;
+constexpr int kStiffenedPowerIterations = 30;
+// Re-estimate dt_crit once the largest tr J^-1 of the points has grown this much since the
+// last estimate (a distorting point, see the time loop).
+constexpr double kMetricGrowthForNewDt = 1.25;
 constexpr int kEnergyCheckEvery = 10;
 // Re-estimate dt_crit early once some point's volume has changed this much since the last
 // estimate (nodes crowd together under compression and Q = K_w / n grows as n falls).
@@ -328,8 +332,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       if (options.progress) std::fprintf(stderr, "otmsoil: dynamic stage from t = 0\n");
     }
     initialise(m);
-    critical.estimate(m, kFirstPowerIterations);
+    critical.estimate(m, kFirstPowerIterations, true);
     Array J_at_estimate = m.points.J;
+    double metric_at_estimate = m.shape.stiffest.inverse_metric_trace;
     dt = choose_dt();
     if (!accelerations(m, m.time, dt)) throw Unstable("non-finite initial accelerations");
     energy.start(m);
@@ -344,19 +349,31 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       const bool volume_changed =
           m.step % kEnergyCheckEvery == 0 &&
           largest_relative_change(m.points.J, J_at_estimate) > kVolumeChangeForNewDt;
-      if (m.step > 0 && (m.step % scene.time.critical_dt_every == 0 || volume_changed)) {
-        critical.estimate(m, kUpdatePowerIterations);
+      // Where the points distort (a point nearing the edge of its neighbours' hull, as beside
+      // a footing edge) the LME gradients, and omega_max with them, can grow within a few
+      // steps: a critical dt 10 steps old let the drained footing at h = 0.15 m blow up. The
+      // largest tr J^-1 of the points (shape_table.hpp) tracks that growth every step: dt
+      // shrinks with it, and a growth by kMetricGrowthForNewDt calls a new estimate.
+      const double metric = m.shape.stiffest.inverse_metric_trace;
+      const bool stiffened = metric > kMetricGrowthForNewDt * metric_at_estimate;
+      if (m.step > 0 &&
+          (m.step % scene.time.critical_dt_every == 0 || volume_changed || stiffened)) {
+        critical.estimate(m, stiffened ? kStiffenedPowerIterations : kUpdatePowerIterations,
+                          stiffened);
         J_at_estimate = m.points.J;
+        metric_at_estimate = metric;
         dt = choose_dt();
       }
-      const double step_dt = std::min(dt, scene.time.end - m.time);
+      const double dt_scale =
+          metric > metric_at_estimate ? std::sqrt(metric_at_estimate / metric) : 1.0;
+      const double step_dt = std::min(scene.time.dt ? dt : dt * dt_scale, scene.time.end - m.time);
       const bool finite = explicit_step(m, step_dt, seconds);
       point_steps += static_cast<long>(m.points.count);
       energy.accumulate_work(m);
       auto unstable = [&](const std::string& why) {
         throw Unstable("run unstable at step " + std::to_string(m.step) + ", " +
                        format("t = %.6g s, dt = %.6g s, critical dt = %.6g s: ", m.time, step_dt,
-                              critical.last()) +
+                              critical.last() * dt_scale) +
                        why);
       };
       if (!finite) unstable("non-finite accelerations");
@@ -399,6 +416,13 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     result.exit_code = kExitUnstable;
   }
   progress.finish();
+  if (options.progress && m.lme_extended_point_steps > 0) {
+    std::fprintf(stderr,
+                 "otmsoil: note: %ld point-steps (first at step %ld) fell outside the hull of "
+                 "their radius neighbours and used the previous step's neighbours as well "
+                 "(distorted region; summary.json lme_extended_point_steps)\n",
+                 m.lme_extended_point_steps, m.lme_first_extended_step);
+  }
   probe_table.flush();
   result.steps = m.step;
   result.time = m.time;
@@ -425,6 +449,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   for (int k = 0; k < kPhaseCount; ++k) phases[kPhaseNames[k]] = seconds[k];
   summary["phase_seconds"] = phases;
   summary["neighbour_rebuilds"] = m.search.rebuilds();
+  summary["lme_extended_point_steps"] = m.lme_extended_point_steps;
+  summary["lme_first_extended_step"] = m.lme_first_extended_step;
   summary["energy"] = {{"kinetic", e.kinetic},
                        {"stored", e.stored},
                        {"drag_dissipation", e.drag_dissipation},

@@ -93,7 +93,8 @@ struct FootingHistory {
 };
 
 // Runs the scene and records the footing history at every step.
-FootingHistory run_footing(const Scene& scene, const std::string& name, double* seconds) {
+FootingHistory run_footing(const Scene& scene, const std::string& name, double* seconds,
+                           nlohmann::json* summary = nullptr) {
   FootingHistory h;
   std::vector<int> footing_nodes, base_nodes, surface_points, under_points;
   std::size_t axis_node = 0;
@@ -161,7 +162,9 @@ FootingHistory run_footing(const Scene& scene, const std::string& name, double* 
   const RunResult r = test::run_quiet(scene, dir, observer);
   EXPECT_EQ(r.exit_code, 0) << name << ": " << r.message;
   h.surface_points = surface_points.size();
-  if (seconds) *seconds = test::read_json(dir + "/summary.json")["loop_seconds"];
+  const nlohmann::json run_summary = test::read_json(dir + "/summary.json");
+  if (seconds) *seconds = run_summary["loop_seconds"];
+  if (summary) *summary = run_summary;
   return h;
 }
 
@@ -188,6 +191,32 @@ TEST(Footing, DrainedLimitPressureMatchesPrandtl) {
       "q(0.3) = %.1f, q(0.4) = %.1f kPa; inertia ratio %.4f; loop %.1f s\n",
       kCoarseSpacing, q / 1e3, qu / 1e3, 100 * (q / qu - 1), h.pressure_at(0.3) / 1e3,
       h.pressure_at(0.4) / 1e3, inertia, seconds);
+  EXPECT_GE(q, 0.95 * qu);
+  EXPECT_LE(q, 1.15 * qu);
+  EXPECT_LT(inertia, 0.01);
+}
+
+// The same check at h = 0.15 m, where the soil beside the footing edge is sheared into slivers:
+// at s/B ~ 0.33 a point there leaves the hull of the nodes within its support radius (the
+// reconnect fallback, lme.hpp, takes its previous neighbours as well), and its LME gradients
+// grow within a few steps. Before the time step followed them (run.cpp, tr J^-1), this run blew
+// up at t = 8.47 s (s/B = 0.40) with a critical dt estimated 10 steps earlier.
+TEST(Footing, DrainedRunThroughTheDistortedFootingEdge) {
+  const Scene scene = load_scene(test::source_path("input/footing_drained.json"),
+                                 {"geometry.spacing=0.15", "output.vtu=false"});
+  nlohmann::json summary;
+  const FootingHistory h = run_footing(scene, "footing_drained_h015", nullptr, &summary);
+  ASSERT_GE(h.settlement.back() / kWidth, 0.52 - 1e-6);
+  const long extended = summary["lme_extended_point_steps"];
+  const double qu = prandtl_limit_pressure(100e3, 20.0 * kPi / 180.0);
+  const double q = h.mean_q(0.48, 0.52);
+  const double inertia = h.inertia_ratio(0.5);
+  std::printf(
+      "drained footing h = 0.15: q(s/B = 0.5) = %.1f kPa, error %+.2f%%; inertia ratio %.4f; "
+      "%ld point-steps on the reconnect fallback, from step %ld of %ld\n",
+      q / 1e3, 100 * (q / qu - 1), inertia, extended,
+      static_cast<long>(summary["lme_first_extended_step"]), static_cast<long>(summary["steps"]));
+  EXPECT_GT(extended, 0);  // the fallback was exercised
   EXPECT_GE(q, 0.95 * qu);
   EXPECT_LE(q, 1.15 * qu);
   EXPECT_LT(inertia, 0.01);

@@ -392,15 +392,77 @@ TEST(LmeShapeTable, TableIsConsistentAndComplete) {
   }
   EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
 
-  // The next step reuses the storage and warm-starts from the stored multipliers.
+  // The next steps reuse the storage and warm-start from the stored multipliers; the
+  // connectivity alternates between two buffers (the previous one is kept for the fallback).
   const int* node_data = table.node.data();
   const double* n_data = table.N.data();
   const int* transpose_data = table.node_entry.data();
   for (std::size_t p = 0; p < b.points.count; ++p) b.points.x[p] += 1e-3 * h;
   otm::compute_shape_table(b.points, b.nodes, search, settings, table);
-  EXPECT_EQ(node_data, table.node.data());
+  EXPECT_EQ(node_data, table.previous_node.data());
   EXPECT_EQ(n_data, table.N.data());
   EXPECT_EQ(transpose_data, table.node_entry.data());
+  EXPECT_TRUE(table.extended_points.empty());
+  for (std::size_t p = 0; p < b.points.count; ++p) b.points.x[p] += 1e-3 * h;
+  otm::compute_shape_table(b.points, b.nodes, search, settings, table);
+  EXPECT_EQ(node_data, table.node.data());
+  EXPECT_EQ(n_data, table.N.data());
+}
+
+// The reconnect fallback: a point inside the hull of its previous neighbours but outside the
+// hull of the nodes now within its support radius (a far node carried it, as beside a footing
+// edge) is solved over both sets. Without a previous build the same point fails.
+TEST(LmeShapeTable, FallsBackToThePreviousNeighboursOutsideTheRadiusHull) {
+  const LmeSettings settings = settings_for(1.8, 1.0 / std::sqrt(-std::log(1e-6) / 1.8));
+  ASSERT_NEAR(settings.support_radius(), 1.0, 1e-12);
+  otm::Nodes nodes;
+  nodes.resize(4);
+  // A, B, C, D; the point at the origin. First A at distance 0.9 (inside the radius 1).
+  const double x0[4] = {-0.9, 0.5, 0.5, 0.95}, y0[4] = {0.0, 0.5, -0.5, 0.0};
+  for (int a = 0; a < 4; ++a) {
+    nodes.x[a] = x0[a];
+    nodes.y[a] = y0[a];
+  }
+  otm::Points points;
+  points.resize(1);
+  points.x[0] = points.y[0] = 0.0;
+  otm::NeighbourSearch search(otm::NeighbourSearch::Method::cell_list, 1.0, 0.1);
+  otm::ShapeTable table;
+  otm::compute_shape_table(points, nodes, search, settings, table);
+  ASSERT_EQ(table.entries(), 4u);
+  EXPECT_TRUE(table.extended_points.empty());
+
+  // A moves to distance 2: B, C, D alone (x >= 0.5) do not enclose the origin.
+  nodes.x[0] = -2.0;
+  otm::compute_shape_table(points, nodes, search, settings, table);
+  EXPECT_EQ(table.extended_points, std::vector<int>{0});
+  ASSERT_EQ(table.entries(), 4u);
+  EXPECT_EQ(table.node, (std::vector<int>{0, 1, 2, 3}));
+  double sum = 0.0, sx = 0.0, sy = 0.0, gxx = 0.0, gyy = 0.0, gxy = 0.0;
+  for (int e = 0; e < 4; ++e) {
+    EXPECT_GT(table.N[e], 0.0);
+    sum += table.N[e];
+    sx += table.N[e] * nodes.x[e];
+    sy += table.N[e] * nodes.y[e];
+    gxx += nodes.x[e] * table.dNdx[e];
+    gyy += nodes.y[e] * table.dNdy[e];
+    gxy += nodes.x[e] * table.dNdy[e];
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-13);
+  EXPECT_NEAR(sx, 0.0, 1e-12);
+  EXPECT_NEAR(sy, 0.0, 1e-12);
+  EXPECT_NEAR(gxx, 1.0, 1e-10);  // sum x_a (x) grad N_a = I
+  EXPECT_NEAR(gyy, 1.0, 1e-10);
+  EXPECT_NEAR(gxy, 0.0, 1e-10);
+  ASSERT_EQ(table.node_offset.size(), 5u);  // the transpose follows the longer list
+  EXPECT_EQ(table.node_offset[1] - table.node_offset[0], 1);
+
+  // The next build keeps the extended list as the previous one: the point is still solved.
+  otm::compute_shape_table(points, nodes, search, settings, table);
+  EXPECT_EQ(table.extended_points, std::vector<int>{0});
+
+  otm::ShapeTable fresh;
+  EXPECT_THROW(otm::compute_shape_table(points, nodes, search, settings, fresh), otm::LmeFailure);
 }
 
 TEST(LmeShapeTable, IndependentOfThreadCount) {

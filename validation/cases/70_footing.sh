@@ -4,9 +4,13 @@
 # the four saturated dilatancy cases at h = 0.2 m with the footing rate and the permeability
 # both 5 times the seed's (v B / c_v as in the seed), to s/B = 0.52.
 # full: in addition the drained check at h = 0.1 m and the four saturated cases at the seed's
-# rate (2e-2 m/s, k = 1e-4). At h = 0.1 m (also 0.15 m) the drained run currently stops near
-# s/B = 0.38: a material point beside the footing edge, where the heaved soil forms a near-
-# vertical wall, leaves the convex hull of its LME neighbours (exit code 3, recorded as a row).
+# rate (2e-2 m/s, k = 1e-4). Beside the footing edge the soil is sheared into slivers; from
+# s/B ~ 0.33 some points there leave the hull of the nodes within their support radius and use
+# the reconnect fallback (lme.hpp; summary.json lme_extended_point_steps), and the time step
+# follows their growing LME gradients (run.cpp).
+# The surface pore pressure is divided by the largest footing pressure so far (footing.py): the
+# contractant psi = -10 case collapses near s/B = 0.5 (the soil under the footing reaches the
+# cone's apex and the pore pressure carries the load), after which q -> 0 measures nothing.
 fast_footing=(--set water.permeability=5e-4
   --set boundaries.footing.u_y.velocity=-0.1
   --set boundaries.footing.u_y.time_function.duration=0.5
@@ -61,14 +65,20 @@ print(0 if all(o[k]['pressure_nondecreasing_in_psi'] and o[k]['pore_pressure_dec
   for psi in m10 0 10 20; do
     row "Footing saturated ($label)" "psi_$psi inertia abs(R_foot + R_base) / abs(R_foot)" \
       "$(json_get "$json" cases "psi_$psi" inertia_ratio)" 0.01 $((t1 - t0))
-    row "Footing saturated ($label)" "psi_$psi max abs(p) / q extrapolated to the surface, x0 >= 2.5 m" \
+    row "Footing saturated ($label)" "psi_$psi max abs(p) / q_peak extrapolated to the surface, x0 >= 2.5 m" \
       "$(json_get "$json" cases "psi_$psi" surface_pressure_ratio)" 0.02 $((t1 - t0))
   done
+  $py -c "import json,sys
+for k, c in json.loads(sys.argv[1])['cases'].items():
+    at = c.get('collapse_s_over_B')
+    print('%s: %s' % (k, 'load collapse (q < q_peak / 2) from s/B = %.3f' % at if at is not None
+                      else 'no load collapse'))" "$json"
 }
 
 footing_drained 0.2
 footing_saturated "h = 0.2, 5 x rate and k" 0.2 fast "${fast_footing[@]}"
 if [[ $tier == full ]]; then
+  footing_drained 0.15
   footing_drained 0.1
   footing_saturated "h = 0.2, seed rate" 0.2 seed --set output.interval=0.5
 fi
