@@ -764,7 +764,8 @@ SoilSpec parse_soil(const json& j, const Loc& loc) {
                                    "bulk_modulus",  "shear_modulus", "lame_lambda",
                                    "solid_density", "porosity",      "grain_bulk_modulus"};
   if (model == M::drucker_prager) {
-    for (const char* key : {"friction_angle", "dilatancy_angle", "cohesion", "hardening", "cone"})
+    for (const char* key : {"friction_angle", "dilatancy_angle", "cohesion", "hardening",
+                            "residual_cohesion", "cone"})
       keys.emplace_back(key);
   }
   Obj o(j, loc, keys, model == M::drucker_prager ? "for model \"drucker_prager\"" : "");
@@ -792,6 +793,12 @@ SoilSpec parse_soil(const json& j, const Loc& loc) {
     if (!(s.cohesion >= 0.0))
       o.at("cohesion").fail(fmt(s.cohesion) + " is out of range; allowed cohesion >= 0 (Pa)");
     s.hardening = o.number_or("hardening", 0.0);
+    s.residual_cohesion = o.number_or("residual_cohesion", 0.0);
+    if (!(s.residual_cohesion >= 0.0 && s.residual_cohesion <= s.cohesion))
+      o.at("residual_cohesion")
+          .fail(fmt(s.residual_cohesion) +
+                " is out of range; allowed 0 <= residual_cohesion <= cohesion = " +
+                fmt(s.cohesion) + " (Pa)");
     static const EnumTable<ConeMatching> kCones = {{"outer", ConeMatching::outer},
                                                    {"inner", ConeMatching::inner},
                                                    {"plane_strain", ConeMatching::plane_strain}};

@@ -51,6 +51,7 @@ struct SoilSpec {
   double friction_angle = 0.0, dilatancy_angle = 0.0;  // phi, psi [rad]
   double cohesion = 0.0;                               // c0 [Pa]
   double hardening = 0.0;                              // H [Pa] (< 0: softening)
+  double residual_cohesion = 0.0;                      // c_r [Pa], floor of softening
   ConeMatching cone = ConeMatching::plane_strain;
 };
 

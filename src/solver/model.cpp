@@ -61,6 +61,7 @@ Material make_material(const SoilSpec& soil) {
       q.shear_modulus = soil.shear_modulus;
       q.cohesion = soil.cohesion;
       q.hardening = soil.hardening;
+      q.residual_cohesion = soil.residual_cohesion;
       q.friction_angle = soil.friction_angle;
       q.dilatancy_angle = soil.dilatancy_angle;
       q.cone = soil.cone;

@@ -724,3 +724,83 @@ TEST(DruckerPragerDissipation, NonNegativeAlongConfinedShearPath) {
     EXPECT_LT(state.cohesion, 100.0);  // softening
   }
 }
+
+namespace {
+
+// Footing soil with a residual cohesion c_r and a steep softening H = -2000 kPa, so that the
+// floor c0 + H eps_p = c_r is reached after eps_p = (100 - c_r) / 2000.
+DruckerPrager softening_soil(double psi_degrees, double residual) {
+  DruckerPragerParameters parameters;
+  parameters.bulk_modulus = 8333.0;
+  parameters.shear_modulus = 3846.0;
+  parameters.cohesion = 100.0;
+  parameters.hardening = -2000.0;
+  parameters.residual_cohesion = residual;
+  parameters.friction_angle = degrees(20.0);
+  parameters.dilatancy_angle = degrees(psi_degrees);
+  return DruckerPrager::from(parameters);
+}
+
+}  // namespace
+
+// Softening stops at the residual cohesion: along a confined shear path the cohesion follows
+// c0 + H eps_p down to c_r and then stays there exactly, every plastic step ends on the yield
+// surface of the cohesion it reports, and the dissipation stays positive. Without the floor the
+// same path drives the cohesion below zero.
+TEST(DruckerPragerResidualCohesion, SofteningStopsAtTheFloor) {
+  for (double psi : {10.0, 0.0, -10.0}) {
+    SCOPED_TRACE(::testing::Message() << "psi = " << psi);
+    for (double residual : {0.0, 30.0}) {
+      SCOPED_TRACE(::testing::Message() << "c_r = " << residual);
+      const DruckerPrager m = softening_soil(psi, residual);
+      PlasticState state = m.initial_state();
+      state.elastic_b = m.elastic_b_for_stress({-300.0, -300.0, -300.0, 0.0});
+      int floored_steps = 0;
+      double worst_yield = 0.0;
+      for (int step = 0; step < 400; ++step) {
+        const Tensor2 f{1.0, 2e-3, 0.0, 1.0};  // simple shear
+        const double before = state.plastic_strain;
+        ReturnMode mode;
+        const SymTensor tau = m.update(f, state, &mode);
+        const double linear = 100.0 - 2000.0 * state.plastic_strain;
+        if (linear > residual) {
+          EXPECT_NEAR(state.cohesion, linear, 1e-9 * 100.0) << "step " << step;
+        } else {
+          EXPECT_EQ(state.cohesion, residual) << "step " << step;
+          if (state.plastic_strain > before) ++floored_steps;
+        }
+        if (mode != ReturnMode::elastic) {
+          worst_yield =
+              std::max(worst_yield,
+                       std::abs(m.yield(principal_values(tau), state.cohesion)) / (m.beta * 100.0));
+        }
+      }
+      EXPECT_GT(floored_steps, 50);
+      EXPECT_LE(worst_yield, 1e-10);
+      EXPECT_GE(state.cohesion, residual);
+    }
+  }
+  // The same path without a floor in the law (c_r = 0 is the floor, so compare the linear law
+  // through the unfloored return): the cohesion would go negative.
+  const DruckerPrager m = softening_soil(10.0, 0.0);
+  const Vector3 trial = strain_for(m, -100.0, {400.0, -400.0, 0.0});
+  EXPECT_LT(m.linear_return(trial, 5.0, nullptr).cohesion, 0.0);
+  EXPECT_EQ(m.return_map(trial, 5.0).cohesion, 0.0);
+}
+
+// On the floor the return is the one with H = 0 and c = c_r; its tangent matches central
+// finite differences (classical and apex branches, psi = 10 deg).
+TEST(DruckerPragerResidualCohesion, TangentOnTheFloorMatchesFiniteDifferences) {
+  const DruckerPrager m = softening_soil(10.0, 30.0);
+  const Vector3 classical = strain_for(m, -100.0, {300.0, -300.0, 0.0});
+  ASSERT_EQ(m.return_map(classical, 32.0).cohesion, 30.0);
+  EXPECT_LE(tangent_error(m, classical, 32.0, ReturnMode::classical), 1e-5);
+  // Apex on the floor: tau = beta c_r / (3 alpha_F) whatever the strain, so the tangent is zero.
+  const Vector3 apex = strain_for(m, 150.0, {20.0, -20.0, 0.0});
+  const PrincipalReturn r = m.return_map(apex, 30.0);
+  ASSERT_EQ(r.mode, ReturnMode::apex);
+  ASSERT_EQ(r.cohesion, 30.0);
+  for (double tau : r.tau) EXPECT_NEAR(tau, m.apex_pressure(30.0), 1e-9 * m.apex_pressure(30.0));
+  EXPECT_EQ(max_abs(m.principal_tangent(apex, 30.0)), 0.0);
+  EXPECT_LE(max_abs(finite_difference_tangent(m, apex, 30.0, 1e-8)), 1e-6 * m.K);
+}

@@ -465,6 +465,46 @@ TEST(LmeShapeTable, FallsBackToThePreviousNeighboursOutsideTheRadiusHull) {
   EXPECT_THROW(otm::compute_shape_table(points, nodes, search, settings, fresh), otm::LmeFailure);
 }
 
+// The fallback gives the same table on 1 and 2 threads: 40 copies of the configuration above,
+// 10 m apart, every other one with its far node moved out of the radius.
+TEST(LmeShapeTable, FallbackIndependentOfThreadCount) {
+  const LmeSettings settings = settings_for(1.8, 1.0 / std::sqrt(-std::log(1e-6) / 1.8));
+  const int copies = 40;
+  const auto run = [&](int threads) {
+    ThreadCount scope(threads);
+    otm::Nodes nodes;
+    nodes.resize(4 * copies);
+    otm::Points points;
+    points.resize(copies);
+    const double x0[4] = {-0.9, 0.5, 0.5, 0.95}, y0[4] = {0.0, 0.5, -0.5, 0.0};
+    for (int c = 0; c < copies; ++c) {
+      for (int a = 0; a < 4; ++a) {
+        nodes.x[4 * c + a] = 10.0 * c + x0[a];
+        nodes.y[4 * c + a] = y0[a];
+      }
+      points.x[c] = 10.0 * c;
+      points.y[c] = 0.0;
+    }
+    otm::NeighbourSearch search(otm::NeighbourSearch::Method::cell_list, 1.0, 0.1);
+    otm::ShapeTable table;
+    otm::compute_shape_table(points, nodes, search, settings, table);
+    for (int c = 0; c < copies; c += 2) nodes.x[4 * c] = 10.0 * c - 2.0;
+    otm::compute_shape_table(points, nodes, search, settings, table);
+    return table;
+  };
+  const otm::ShapeTable one = run(1), two = run(2);
+  EXPECT_EQ(one.extended_points.size(), static_cast<std::size_t>(copies / 2));
+  EXPECT_EQ(one.extended_points, two.extended_points);
+  EXPECT_EQ(one.offset, two.offset);
+  EXPECT_EQ(one.node, two.node);
+  EXPECT_EQ(one.N, two.N);
+  EXPECT_EQ(one.dNdx, two.dNdx);
+  EXPECT_EQ(one.dNdy, two.dNdy);
+  EXPECT_EQ(one.node_entry, two.node_entry);
+  EXPECT_EQ(one.stiffest.point, two.stiffest.point);
+  EXPECT_EQ(one.stiffest.inverse_metric_trace, two.stiffest.inverse_metric_trace);
+}
+
 TEST(LmeShapeTable, IndependentOfThreadCount) {
   const double h = 0.5;
   const Block initial = make_block(16, 10, h, 11);

@@ -107,6 +107,16 @@ TEST(DruckerPragerScene, RangeChecks) {
   j["soil"]["cohesion"] = 0;
   EXPECT_NO_THROW(parse(j));
   j = drucker_prager_scene();
+  const double c0 = j["soil"]["cohesion"];
+  j["soil"]["residual_cohesion"] = 2 * c0;
+  expect_error_at(j, "soil.residual_cohesion",
+                  "is out of range; allowed 0 <= residual_cohesion <= cohesion");
+  j["soil"]["residual_cohesion"] = -1;
+  expect_error_at(j, "soil.residual_cohesion", "-1 is out of range");
+  j["soil"]["residual_cohesion"] = 0.2 * c0;
+  EXPECT_DOUBLE_EQ(parse(j).soil.residual_cohesion, 0.2 * c0);
+  j = drucker_prager_scene();
+  EXPECT_EQ(parse(j).soil.residual_cohesion, 0.0);
   j["soil"]["cone"] = "outter";
   expect_error_at(j, "soil.cone",
                   "\"outter\" is not a known cone; allowed \"outer\", \"inner\", "

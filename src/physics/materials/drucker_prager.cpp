@@ -76,6 +76,7 @@ DruckerPrager DruckerPrager::from(const DruckerPragerParameters& parameters) {
   m.G = parameters.shear_modulus;
   m.c0 = parameters.cohesion;
   m.H = parameters.hardening;
+  m.c_residual = parameters.residual_cohesion;
   const double phi = parameters.friction_angle, psi = parameters.dilatancy_angle;
   switch (parameters.cone) {
     case ConeMatching::outer:
@@ -118,6 +119,18 @@ double DruckerPrager::apex_limit_pressure(double trial_deviator_norm, double c) 
 
 PrincipalReturn DruckerPrager::return_map_with_tangent(const Vector3& trial_strain, double cohesion,
                                                        Matrix3* tangent) const {
+  PrincipalReturn r = linear_return(trial_strain, cohesion, tangent);
+  if (H < 0.0 && r.cohesion < c_residual) {
+    // The step ends on the residual floor: c_{k+1} = c_r, no hardening term in the return.
+    DruckerPrager floored = *this;
+    floored.H = 0.0;
+    r = floored.linear_return(trial_strain, c_residual, tangent);
+  }
+  return r;
+}
+
+PrincipalReturn DruckerPrager::linear_return(const Vector3& trial_strain, double cohesion,
+                                             Matrix3* tangent) const {
   const Trial t = trial_of(trial_strain, K, G);
   PrincipalReturn r;
   r.cohesion = cohesion;

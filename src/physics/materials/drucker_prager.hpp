@@ -17,12 +17,13 @@ namespace otm {
 enum class ConeMatching { outer, inner, plane_strain };
 
 struct DruckerPragerParameters {
-  double bulk_modulus = 0.0;     // K [Pa]
-  double shear_modulus = 0.0;    // G [Pa]
-  double cohesion = 0.0;         // c0 [Pa]
-  double hardening = 0.0;        // H [Pa] per unit equivalent plastic strain (< 0: softening)
-  double friction_angle = 0.0;   // phi [rad]
-  double dilatancy_angle = 0.0;  // psi [rad]
+  double bulk_modulus = 0.0;       // K [Pa]
+  double shear_modulus = 0.0;      // G [Pa]
+  double cohesion = 0.0;           // c0 [Pa]
+  double hardening = 0.0;          // H [Pa] per unit equivalent plastic strain (< 0: softening)
+  double residual_cohesion = 0.0;  // c_r [Pa]: softening stops there, c = max(c0 + H eps_p, c_r)
+  double friction_angle = 0.0;     // phi [rad]
+  double dilatancy_angle = 0.0;    // psi [rad]
   ConeMatching cone = ConeMatching::plane_strain;
 };
 
@@ -72,12 +73,15 @@ struct DruckerPrager {
   double beta = 0.0;        // cohesion coefficient
   double H = 0.0;           // hardening modulus [Pa]
   double c0 = 0.0;          // initial cohesion [Pa]
+  double c_residual = 0.0;  // residual cohesion [Pa], the floor of softening (0 <= c_r <= c0)
 
   // alpha_F, alpha_Q, beta from the cone matching table of §4.1 (angles in radians).
   // phi = 0 is allowed (alpha_F = 0: the apex is at infinity, every plastic step is classical).
   // Assumes |H| beta / (3 alpha_F) well below K (true for soils by orders of magnitude), which
-  // keeps the scalar Newton equations of the apex and cut-off branches monotone. The cohesion
-  // is not bounded below: with H < 0 it reaches zero at an equivalent plastic strain c0 / |H|.
+  // keeps the scalar Newton equations of the apex and cut-off branches monotone. Softening
+  // (H < 0) stops at the residual cohesion: c = max(c0 + H eps_p, c_r), reached at
+  // eps_p = (c0 - c_r) / |H|. The return map is backward Euler, so the cohesion enters only at
+  // the end of the step: a step that ends on the floor is the return with H = 0 and c = c_r.
   static DruckerPrager from(const DruckerPragerParameters& parameters);
 
   PlasticState initial_state() const { return {SymTensor{1.0, 1.0, 1.0, 0.0}, c0, 0.0}; }
@@ -91,7 +95,8 @@ struct DruckerPrager {
   // pressure above which the classical return would reverse the deviator (+inf if alpha_F = 0).
   double apex_limit_pressure(double trial_deviator_norm, double c) const;
 
-  // Return map from the trial principal elastic log strains (any order) with the cohesion c_k.
+  // Return map from the trial principal elastic log strains (any order) with the cohesion c_k
+  // (>= c_r).
   PrincipalReturn return_map(const std::array<double, 3>& trial_strain, double cohesion) const;
 
   // Consistent tangent d tau_A / d eps^tr_B (principal 3x3, row-major) at the given trial state.
@@ -111,6 +116,10 @@ struct DruckerPrager {
   // Elastic state b^e consistent with a given Kirchhoff stress (inverse Hencky), for the
   // geostatic initial state (reference §5).
   SymTensor elastic_b_for_stress(const SymTensor& tau) const;
+
+  // The return map with linear hardening H throughout (no residual floor).
+  PrincipalReturn linear_return(const std::array<double, 3>& trial_strain, double cohesion,
+                                std::array<double, 9>* tangent) const;
 
   // Kirchhoff stress of an elastic state (Hencky on the principal log strains of b^e).
   SymTensor stress_of(const SymTensor& elastic_b) const;
