@@ -21,9 +21,9 @@ interpolated in settlement), (R_foot + R_base) / R_foot) and prints one JSON doc
                                      so far (a load collapse: the contractant psi = -10 soil under
                                      the footing reaches the cone's apex, where the pore pressure
                                      takes the whole load), null if q never does
-  cases.<CASE>.surface_pressure_ratio  max over VTU frames with s/B >= 0.05 of |p_s| / q_peak,
-                                     q_peak the largest q so far (the same as q until a collapse;
-                                     after one, q -> 0 is no measure of the load): the
+  cases.<CASE>.surface_pressure_ratio  max over the VTU frames with s/B >= 0.05 and before a load
+                                     collapse of |p_s| / q_peak, q_peak the largest q so far (the
+                                     same as q but for the frames of a falling load): the
                                      material points starting at x0 >= 0.5 + 2B = 2.5 m (two
                                      footing widths from its edge, beyond most of the Prandtl
                                      mechanism) are grouped in strips of
@@ -35,8 +35,11 @@ interpolated in settlement), (R_foot + R_base) / R_foot) and prints one JSON doc
   cases.<CASE>.top_layer_ratio       the same maximum of |top-layer strip mean| / q_peak, and
   cases.<CASE>.pointwise_ratio       of |p| / q_peak over the single top-layer points (these carry
                                      a sign-alternating pressure mode with zero local mean)
-  cases.<CASE>.surface_pressure_ratio_current_q  surface_pressure_ratio divided by the current q
-                                     instead (larger after a collapse)
+  cases.<CASE>.surface_pressure_ratio_current_q  the same divided by the current q
+  cases.<CASE>.surface_pressure_ratio_after_collapse  max of |p_s| / q_peak over the frames from
+                                     the collapse on (null without one): the collapse mechanism
+                                     drives pore pressure towards the surface, but the footing no
+                                     longer carries a load to compare it with
   cases.<CASE>.pressure_at / pore_pressure_at   q and the mean p under the footing at s/B = 0.1
                                      ... 0.5 (q: mean over s/B +- 0.01; p: interpolated)
   prandtl (with --prandtl): q_u, the limit pressure's relative error, pass within +15% / -5%
@@ -175,17 +178,24 @@ def analyse(case, run_dir, out_dir, spacing):
         result["pore_pressure_at"] = {str(x): float(np.interp(x * B, frame_s, frame_p))
                                       for x in SETTLEMENTS}
     if frames and spacing is not None:
-        worst = {"surface_pressure_ratio": 0.0, "top_layer_ratio": 0.0, "pointwise_ratio": 0.0}
+        worst = {"surface_pressure_ratio": 0.0, "top_layer_ratio": 0.0, "pointwise_ratio": 0.0,
+                 "surface_pressure_ratio_current_q": 0.0,
+                 "surface_pressure_ratio_after_collapse": None}
         for f, fs in zip(frames, frame_s):
             if fs / B < 0.05 or f["surface_p"].size == 0:
                 continue
             q_peak = np.interp(f["time"], t, running_max)
+            if collapse_s is not None and fs >= collapse_s:
+                worst["surface_pressure_ratio_after_collapse"] = max(
+                    worst["surface_pressure_ratio_after_collapse"] or 0.0,
+                    float(np.max(f["surface_p"])) / q_peak)
+                continue
             for key, values in (("surface_pressure_ratio", f["surface_p"]),
                                 ("top_layer_ratio", f["top_strip_p"]),
                                 ("pointwise_ratio", f["top_points_p"])):
                 worst[key] = max(worst[key], float(np.max(values)) / q_peak)
             worst["surface_pressure_ratio_current_q"] = max(
-                worst.get("surface_pressure_ratio_current_q", 0.0),
+                worst["surface_pressure_ratio_current_q"],
                 float(np.max(f["surface_p"])) / np.interp(f["time"], t, q))
         result.update(worst)
 

@@ -165,7 +165,7 @@ def part_b(binary, results, png_dir, full):
             out = f"{results}/drag_{drag}_{k:.0e}"
             rc, s = otm_runs.run(binary, TERZAGHI, out, o)
             w = otm_runs.probes(out)["w_top_y"]
-            alpha_dt = drag_rate(scene, k) * s["dt"]
+            alpha_dt = drag_rate(scene, k) * s.get("dt_first", s["dt"])  # the launch step
             rows.append({"drag": drag, "permeability": k, "alpha_dt": alpha_dt,
                          "status": s["status"], "steps_done": s["steps"],
                          "flicker": flicker(w[: s["steps"] + 1]),

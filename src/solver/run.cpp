@@ -32,6 +32,8 @@ constexpr int kStiffenedPowerIterations = 30;
 // Re-estimate dt_crit once the largest tr J^-1 of the points has grown this much since the
 // last estimate (a distorting point, see the time loop).
 constexpr double kMetricGrowthForNewDt = 1.25;
+// A run whose time step falls below this fraction of its first one stops as unstable.
+constexpr double kSmallestDtFraction = 1e-3;
 constexpr int kEnergyCheckEvery = 10;
 // Re-estimate dt_crit early once some point's volume has changed this much since the last
 // estimate (nodes crowd together under compression and Q = K_w / n grows as n falls).
@@ -304,7 +306,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   PhaseSeconds seconds{};
   Progress progress(options.progress, scene.time.end);
   std::vector<double> values;
-  double dt = 0.0;
+  double dt = 0.0, first_dt = 0.0;
   double loop_seconds = 0.0;
   long point_steps = 0;
 
@@ -336,6 +338,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     Array J_at_estimate = m.points.J;
     double metric_at_estimate = m.shape.stiffest.inverse_metric_trace;
     dt = choose_dt();
+    first_dt = dt;
     if (!accelerations(m, m.time, dt)) throw Unstable("non-finite initial accelerations");
     energy.start(m);
     if (options.observer) options.observer(m);
@@ -366,7 +369,17 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       }
       const double dt_scale =
           metric > metric_at_estimate ? std::sqrt(metric_at_estimate / metric) : 1.0;
-      const double step_dt = std::min(scene.time.dt ? dt : dt * dt_scale, scene.time.end - m.time);
+      const double free_dt = scene.time.dt ? dt : dt * dt_scale;
+      const double step_dt = std::min(free_dt, scene.time.end - m.time);
+      if (!(free_dt >= kSmallestDtFraction * first_dt)) {
+        throw Unstable(
+            "run unstable at step " + std::to_string(m.step) + ", " +
+            format("t = %.6g s: the time step collapsed to %.6g s (critical dt %.6g s), ", m.time,
+                   free_dt, critical.last() * dt_scale) +
+            format("below %g of the first step's %.6g s: some point's LME support has "
+                   "degenerated (the points are tangling)",
+                   kSmallestDtFraction, first_dt));
+      }
       const bool finite = explicit_step(m, step_dt, seconds);
       point_steps += static_cast<long>(m.points.count);
       energy.accumulate_work(m);
@@ -435,6 +448,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   summary["steps"] = m.step;
   summary["time"] = m.time;
   summary["dt"] = dt;
+  summary["dt_first"] = first_dt;
   summary["dt_critical"] = critical.last();
   summary["dt_critical_estimates"] = critical.estimates();
   summary["points"] = m.points.count;

@@ -8,9 +8,10 @@
 # s/B ~ 0.33 some points there leave the hull of the nodes within their support radius and use
 # the reconnect fallback (lme.hpp; summary.json lme_extended_point_steps), and the time step
 # follows their growing LME gradients (run.cpp).
-# The surface pore pressure is divided by the largest footing pressure so far (footing.py): the
-# contractant psi = -10 case collapses near s/B = 0.5 (the soil under the footing reaches the
-# cone's apex and the pore pressure carries the load), after which q -> 0 measures nothing.
+# The contractant psi = -10 case collapses near s/B = 0.5 (the soil under the footing reaches
+# the cone's apex, where the pore pressure carries the load, and q falls below half its peak):
+# the surface pore pressure rows cover the loading up to that collapse, over the largest
+# footing pressure so far (footing.py); the maximum after it is printed.
 fast_footing=(--set water.permeability=5e-4
   --set boundaries.footing.u_y.velocity=-0.1
   --set boundaries.footing.u_y.time_function.duration=0.5
@@ -65,14 +66,15 @@ print(0 if all(o[k]['pressure_nondecreasing_in_psi'] and o[k]['pore_pressure_dec
   for psi in m10 0 10 20; do
     row "Footing saturated ($label)" "psi_$psi inertia abs(R_foot + R_base) / abs(R_foot)" \
       "$(json_get "$json" cases "psi_$psi" inertia_ratio)" 0.01 $((t1 - t0))
-    row "Footing saturated ($label)" "psi_$psi max abs(p) / q_peak extrapolated to the surface, x0 >= 2.5 m" \
+    row "Footing saturated ($label)" "psi_$psi max abs(p) / q_peak at the surface (x0 >= 2.5 m) before any load collapse" \
       "$(json_get "$json" cases "psi_$psi" surface_pressure_ratio)" 0.02 $((t1 - t0))
   done
   $py -c "import json,sys
 for k, c in json.loads(sys.argv[1])['cases'].items():
     at = c.get('collapse_s_over_B')
-    print('%s: %s' % (k, 'load collapse (q < q_peak / 2) from s/B = %.3f' % at if at is not None
-                      else 'no load collapse'))" "$json"
+    after = c.get('surface_pressure_ratio_after_collapse')
+    print('%s: %s' % (k, 'load collapse (q < q_peak / 2) from s/B = %.3f; surface |p| / q_peak '
+                         'after it %s' % (at, after) if at is not None else 'no load collapse'))" "$json"
 }
 
 footing_drained 0.2
