@@ -93,7 +93,7 @@ struct FootingHistory {
 };
 
 // Runs the scene and records the footing history at every step.
-FootingHistory run_footing(const Scene& scene, const std::string& name, double* seconds,
+FootingHistory run_footing(const Scene& scene, const std::string& name,
                            nlohmann::json* summary = nullptr) {
   FootingHistory h;
   std::vector<int> footing_nodes, base_nodes, surface_points, under_points;
@@ -162,10 +162,28 @@ FootingHistory run_footing(const Scene& scene, const std::string& name, double* 
   const RunResult r = test::run_quiet(scene, dir, observer);
   EXPECT_EQ(r.exit_code, 0) << name << ": " << r.message;
   h.surface_points = surface_points.size();
-  const nlohmann::json run_summary = test::read_json(dir + "/summary.json");
-  if (seconds) *seconds = run_summary["loop_seconds"];
-  if (summary) *summary = run_summary;
+  if (summary) *summary = test::read_json(dir + "/summary.json");
   return h;
+}
+
+// Reference §4.2 item 1: the limit pressure at s/B = 0.5 within +15% / -5% of c N_c and the
+// inertia under 1% of the load.
+void expect_drained_limit_pressure(const FootingHistory& h, const nlohmann::json& summary,
+                                   double spacing) {
+  ASSERT_GE(h.settlement.back() / kWidth, 0.52 - 1e-6);
+  const double qu = prandtl_limit_pressure(100e3, 20.0 * kPi / 180.0);
+  const double q = h.mean_q(0.48, 0.52);
+  const double inertia = h.inertia_ratio(0.5);
+  std::printf(
+      "drained footing h = %.2f: q(s/B = 0.5) = %.1f kPa, Prandtl %.1f kPa, error %+.2f%%; "
+      "q(0.3) = %.1f, q(0.4) = %.1f kPa; inertia ratio %.4f; loop %.1f s; %ld point-steps on "
+      "the reconnect fallback\n",
+      spacing, q / 1e3, qu / 1e3, 100 * (q / qu - 1), h.pressure_at(0.3) / 1e3,
+      h.pressure_at(0.4) / 1e3, inertia, static_cast<double>(summary["loop_seconds"]),
+      static_cast<long>(summary["lme_extended_point_steps"]));
+  EXPECT_GE(q, 0.95 * qu);
+  EXPECT_LE(q, 1.15 * qu);
+  EXPECT_LT(inertia, 0.01);
 }
 
 }  // namespace
@@ -180,20 +198,9 @@ TEST(Footing, PrandtlReferenceNumbers) {
 TEST(Footing, DrainedLimitPressureMatchesPrandtl) {
   const Scene scene = load_scene(test::source_path("input/footing_drained.json"),
                                  {"geometry.spacing=0.2", "output.vtu=false"});
-  double seconds = 0.0;
-  const FootingHistory h = run_footing(scene, "footing_drained", &seconds);
-  ASSERT_GE(h.settlement.back() / kWidth, 0.52 - 1e-6);
-  const double qu = prandtl_limit_pressure(100e3, 20.0 * kPi / 180.0);
-  const double q = h.mean_q(0.48, 0.52);
-  const double inertia = h.inertia_ratio(0.5);
-  std::printf(
-      "drained footing h = %.2f: q(s/B = 0.5) = %.1f kPa, Prandtl %.1f kPa, error %+.2f%%; "
-      "q(0.3) = %.1f, q(0.4) = %.1f kPa; inertia ratio %.4f; loop %.1f s\n",
-      kCoarseSpacing, q / 1e3, qu / 1e3, 100 * (q / qu - 1), h.pressure_at(0.3) / 1e3,
-      h.pressure_at(0.4) / 1e3, inertia, seconds);
-  EXPECT_GE(q, 0.95 * qu);
-  EXPECT_LE(q, 1.15 * qu);
-  EXPECT_LT(inertia, 0.01);
+  nlohmann::json summary;
+  const FootingHistory h = run_footing(scene, "footing_drained", &summary);
+  expect_drained_limit_pressure(h, summary, kCoarseSpacing);
 }
 
 // The same check at h = 0.15 m, where the soil beside the footing edge is sheared into slivers:
@@ -205,21 +212,9 @@ TEST(Footing, DrainedRunThroughTheDistortedFootingEdge) {
   const Scene scene = load_scene(test::source_path("input/footing_drained.json"),
                                  {"geometry.spacing=0.15", "output.vtu=false"});
   nlohmann::json summary;
-  const FootingHistory h = run_footing(scene, "footing_drained_h015", nullptr, &summary);
-  ASSERT_GE(h.settlement.back() / kWidth, 0.52 - 1e-6);
-  const long extended = summary["lme_extended_point_steps"];
-  const double qu = prandtl_limit_pressure(100e3, 20.0 * kPi / 180.0);
-  const double q = h.mean_q(0.48, 0.52);
-  const double inertia = h.inertia_ratio(0.5);
-  std::printf(
-      "drained footing h = 0.15: q(s/B = 0.5) = %.1f kPa, error %+.2f%%; inertia ratio %.4f; "
-      "%ld point-steps on the reconnect fallback, from step %ld of %ld\n",
-      q / 1e3, 100 * (q / qu - 1), inertia, extended,
-      static_cast<long>(summary["lme_first_extended_step"]), static_cast<long>(summary["steps"]));
-  EXPECT_GT(extended, 0);  // the fallback was exercised
-  EXPECT_GE(q, 0.95 * qu);
-  EXPECT_LE(q, 1.15 * qu);
-  EXPECT_LT(inertia, 0.01);
+  const FootingHistory h = run_footing(scene, "footing_drained_h015", &summary);
+  expect_drained_limit_pressure(h, summary, 0.15);
+  EXPECT_GT(static_cast<long>(summary["lme_extended_point_steps"]), 0);  // fallback exercised
 }
 
 // Reference §4.2 item 2 on the saturated seed soil (H = -10 kPa, plane-strain matching) at 5
@@ -246,8 +241,9 @@ TEST(Footing, SaturatedDilatancyOrdering) {
   for (const auto& [psi, tag] : cases) {
     const Scene scene =
         load_scene(test::source_path("input/footing_psi_" + tag + ".json"), overrides);
-    double seconds = 0.0;
-    runs[psi] = run_footing(scene, "footing_psi_" + tag, &seconds);
+    nlohmann::json summary;
+    runs[psi] = run_footing(scene, "footing_psi_" + tag, &summary);
+    const double seconds = summary["loop_seconds"];
     const FootingHistory& h = runs[psi];
     ASSERT_GE(h.settlement.back() / kWidth, last - 1e-6);
     std::printf(

@@ -335,6 +335,18 @@ LmeSettings block_settings(double h) {
   return s;
 }
 
+// Bitwise equality of two shape tables and their transposes.
+void expect_same_table(const otm::ShapeTable& one, const otm::ShapeTable& two) {
+  EXPECT_EQ(one.offset, two.offset);
+  EXPECT_EQ(one.node, two.node);
+  EXPECT_EQ(one.N, two.N);
+  EXPECT_EQ(one.dNdx, two.dNdx);
+  EXPECT_EQ(one.dNdy, two.dNdy);
+  EXPECT_EQ(one.node_offset, two.node_offset);
+  EXPECT_EQ(one.node_entry, two.node_entry);
+  EXPECT_EQ(one.node_entry_point, two.node_entry_point);
+}
+
 class ThreadCount {
  public:
   explicit ThreadCount(int n) : previous_(omp_get_max_threads()) { omp_set_num_threads(n); }
@@ -495,12 +507,7 @@ TEST(LmeShapeTable, FallbackIndependentOfThreadCount) {
   const otm::ShapeTable one = run(1), two = run(2);
   EXPECT_EQ(one.extended_points.size(), static_cast<std::size_t>(copies / 2));
   EXPECT_EQ(one.extended_points, two.extended_points);
-  EXPECT_EQ(one.offset, two.offset);
-  EXPECT_EQ(one.node, two.node);
-  EXPECT_EQ(one.N, two.N);
-  EXPECT_EQ(one.dNdx, two.dNdx);
-  EXPECT_EQ(one.dNdy, two.dNdy);
-  EXPECT_EQ(one.node_entry, two.node_entry);
+  expect_same_table(one, two);
   EXPECT_EQ(one.stiffest.point, two.stiffest.point);
   EXPECT_EQ(one.stiffest.inverse_metric_trace, two.stiffest.inverse_metric_trace);
 }
@@ -524,14 +531,7 @@ TEST(LmeShapeTable, IndependentOfThreadCount) {
         std::make_pair(3, otm::NeighbourSearch::Method::cell_list)}) {
     SCOPED_TRACE(std::to_string(threads) + " threads");
     const auto [two, points_two] = run(threads, method);
-    EXPECT_EQ(one.offset, two.offset);
-    EXPECT_EQ(one.node, two.node);
-    EXPECT_EQ(one.N, two.N);  // bitwise
-    EXPECT_EQ(one.dNdx, two.dNdx);
-    EXPECT_EQ(one.dNdy, two.dNdy);
-    EXPECT_EQ(one.node_offset, two.node_offset);
-    EXPECT_EQ(one.node_entry, two.node_entry);
-    EXPECT_EQ(one.node_entry_point, two.node_entry_point);
+    expect_same_table(one, two);
     EXPECT_EQ(points_one.lambda_x, points_two.lambda_x);
     EXPECT_EQ(points_one.lambda_y, points_two.lambda_y);
   }
