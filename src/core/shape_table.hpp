@@ -115,10 +115,4 @@ inline NodeGather gather_resultants(const ShapeTable& s, std::size_t a, const do
   return gather_of<true>(s, a, sxx, syy, sxy, p);
 }
 
-// The u part of gather_resultants alone (dry single-phase runs): wx = wy = 0.
-inline NodeGather gather_stress(const ShapeTable& s, std::size_t a, const double* sxx,
-                                const double* syy, const double* sxy) {
-  return gather_of<false>(s, a, sxx, syy, sxy, nullptr);
-}
-
 }  // namespace otm

@@ -434,59 +434,11 @@ void tied_accelerations(Model& m, double dt) {
 
 namespace {
 
-// Dry single-phase run: f_u = external - integral sigma' grad N and a_u = f_u / m per node and
-// direction (the 2x2 solve of the saturated case reduced to its u row, with m_w = 0).
-bool dry_accelerations(Model& m, double t, double dt) {
-  Nodes& n = m.nodes;
-  const ShapeTable& s = m.shape;
-  const long nn = static_cast<long>(n.count);
-  const double base = base_acceleration_at(m, t);
-  const double gx = m.gravity[0] - base, gy = m.gravity[1];
-#pragma omp parallel for schedule(static)
-  for (long a = 0; a < nn; ++a) {
-    const NodeGather g = gather_stress(s, a, m.total_stress_xx_V.data(), m.total_stress_yy_V.data(),
-                                       m.total_stress_xy_V.data());
-    const double body = n.mass_mixture[a];
-    n.external_force[kUx][a] = body * gx;
-    n.external_force[kUy][a] = body * gy;
-    n.force[kUx][a] = body * gx - g.ux;
-    n.force[kUy][a] = body * gy - g.uy;
-  }
-  boundary_forces(m, t);
-  if (m.mass_damping > 0.0) {
-#pragma omp parallel for schedule(static)
-    for (long a = 0; a < nn; ++a) {
-      for (int d = 0; d < 2; ++d) {
-        const double f = m.mass_damping * n.mass_mixture[a] * (d == 0 ? n.vx[a] : n.vy[a]);
-        m.damping_force[d][a] = f;
-        n.force[d][a] -= f;
-      }
-    }
-  }
-  dashpot_forces(m);
-  int non_finite = 0;
-#pragma omp parallel for schedule(static) reduction(| : non_finite)
-  for (long a = 0; a < nn; ++a) {
-    const double mass = n.mass_mixture[a];
-    for (int dir = 0; dir < 2; ++dir) {
-      Array& acc = dir == 0 ? n.ax : n.ay;
-      const double f = n.force[dir][a];
-      const bool prescribed = n.constraint[dir][a] == Constraint::prescribed;
-      double au = acc[a];  // the prescribed value where prescribed
-      if (!prescribed) au = mass > 0.0 ? f / mass : 0.0;
-      acc[a] = au;
-      n.reaction[dir][a] = prescribed ? mass * au - f : 0.0;
-      if (!std::isfinite(au)) non_finite |= 1;
-    }
-  }
-  tied_accelerations(m, dt);
-  return non_finite == 0;
-}
-
-}  // namespace
-
-bool accelerations(Model& m, double t, double dt) {
-  if (m.dry) return dry_accelerations(m, t, dt);
+// Phase 8. WithWater = false (dry single-phase runs) keeps the u rows alone: f_u = external -
+// integral sigma' grad N and a_u = f_u / m per node and direction (solve_rows with m_w = 0 and
+// no w row).
+template <bool WithWater>
+bool accelerations_of(Model& m, double t, double dt) {
   Nodes& n = m.nodes;
   const ShapeTable& s = m.shape;
   const long nn = static_cast<long>(n.count);
@@ -496,18 +448,21 @@ bool accelerations(Model& m, double t, double dt) {
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
     // f_u = -integral (sigma' - p I) grad N, f_w = +integral p grad N (reference §6.4).
-    const NodeGather g =
-        gather_resultants(s, a, m.total_stress_xx_V.data(), m.total_stress_yy_V.data(),
-                          m.total_stress_xy_V.data(), m.pore_pressure_V.data());
-    const double body_u = n.mass_mixture[a], body_w = n.mass_water[a];
+    const NodeGather g = gather_of<WithWater>(
+        s, a, m.total_stress_xx_V.data(), m.total_stress_yy_V.data(), m.total_stress_xy_V.data(),
+        WithWater ? m.pore_pressure_V.data() : nullptr);
+    const double body_u = n.mass_mixture[a];
     n.external_force[kUx][a] = body_u * gx;
     n.external_force[kUy][a] = body_u * gy;
-    n.external_force[kWx][a] = body_w * gx;
-    n.external_force[kWy][a] = body_w * gy;
     n.force[kUx][a] = body_u * gx - g.ux;
     n.force[kUy][a] = body_u * gy - g.uy;
-    n.force[kWx][a] = body_w * gx + g.wx;
-    n.force[kWy][a] = body_w * gy + g.wy;
+    if constexpr (WithWater) {
+      const double body_w = n.mass_water[a];
+      n.external_force[kWx][a] = body_w * gx;
+      n.external_force[kWy][a] = body_w * gy;
+      n.force[kWx][a] = body_w * gx + g.wx;
+      n.force[kWy][a] = body_w * gy + g.wy;
+    }
   }
   boundary_forces(m, t);
   if (m.mass_damping > 0.0) {
@@ -515,13 +470,22 @@ bool accelerations(Model& m, double t, double dt) {
     const double alpha = m.mass_damping;
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < nn; ++a) {
-      const double mass = n.mass_mixture[a], mw = n.mass_water[a], mn = n.mass_water_over_n[a];
-      const double vx = n.vx[a], vy = n.vy[a], wx = n.wvx[a], wy = n.wvy[a];
-      const double f[4] = {alpha * (mass * vx + mw * wx), alpha * (mass * vy + mw * wy),
-                           alpha * (mw * vx + mn * wx), alpha * (mw * vy + mn * wy)};
-      for (int d = 0; d < 4; ++d) {
-        m.damping_force[d][a] = f[d];
-        n.force[d][a] -= f[d];
+      const double mass = n.mass_mixture[a], vx = n.vx[a], vy = n.vy[a];
+      if constexpr (WithWater) {
+        const double mw = n.mass_water[a], mn = n.mass_water_over_n[a];
+        const double wx = n.wvx[a], wy = n.wvy[a];
+        const double f[4] = {alpha * (mass * vx + mw * wx), alpha * (mass * vy + mw * wy),
+                             alpha * (mw * vx + mn * wx), alpha * (mw * vy + mn * wy)};
+        for (int d = 0; d < 4; ++d) {
+          m.damping_force[d][a] = f[d];
+          n.force[d][a] -= f[d];
+        }
+      } else {
+        const double f[2] = {alpha * mass * vx, alpha * mass * vy};
+        for (int d = 0; d < 2; ++d) {
+          m.damping_force[d][a] = f[d];
+          n.force[d][a] -= f[d];
+        }
       }
     }
   }
@@ -532,31 +496,49 @@ bool accelerations(Model& m, double t, double dt) {
   int non_finite = 0;
 #pragma omp parallel for schedule(static) reduction(| : non_finite)
   for (long a = 0; a < nn; ++a) {
-    const double mass = n.mass_mixture[a], mw = n.mass_water[a], mn = n.mass_water_over_n[a];
-    const double c = n.drag[a];
+    const double mass = n.mass_mixture[a];
+    const double mw = WithWater ? n.mass_water[a] : 0.0;
+    const double mn = WithWater ? n.mass_water_over_n[a] : 0.0;
+    const double c = WithWater ? n.drag[a] : 0.0;
     for (int dir = 0; dir < 2; ++dir) {
       const int du = dir, dw = dir + 2;
       Array& acc_u = dir == 0 ? n.ax : n.ay;
-      Array& acc_w = dir == 0 ? n.wax : n.way;
-      const double wdot_pred = dir == 0 ? n.wvx[a] : n.wvy[a];
-      const double fu = n.force[du][a], fw = n.force[dw][a] - c * wdot_pred;
       const bool u_prescribed = n.constraint[du][a] == Constraint::prescribed;
-      const bool w_prescribed = n.constraint[dw][a] == Constraint::prescribed;
-      const double mww = mn + gamma_drag * dt * c;
-      // acc_u, acc_w hold the prescribed values where prescribed.
-      const auto [au, aw] =
-          solve_rows(mass, mw, mww, fu, fw, u_prescribed, w_prescribed, acc_u[a], acc_w[a]);
-      acc_u[a] = au;
-      acc_w[a] = aw;
-      const double drag_velocity = w_prescribed ? wdot_pred : wdot_pred + gamma_drag * dt * aw;
-      m.drag_force[dir][a] = c * drag_velocity;
-      n.reaction[du][a] = u_prescribed ? mass * au + mw * aw - fu : 0.0;
-      n.reaction[dw][a] = w_prescribed ? mw * au + mn * aw + c * wdot_pred - n.force[dw][a] : 0.0;
-      if (!std::isfinite(au) || !std::isfinite(aw)) non_finite |= 1;
+      const double fu = n.force[du][a];
+      if constexpr (!WithWater) {
+        // acc_u holds the prescribed value where prescribed; mww = 0: no w row.
+        const double au =
+            solve_rows(mass, 0.0, 0.0, fu, 0.0, u_prescribed, false, acc_u[a], 0.0).au;
+        acc_u[a] = au;
+        n.reaction[du][a] = u_prescribed ? mass * au - fu : 0.0;
+        if (!std::isfinite(au)) non_finite |= 1;
+      } else {
+        Array& acc_w = dir == 0 ? n.wax : n.way;
+        const double wdot_pred = dir == 0 ? n.wvx[a] : n.wvy[a];
+        const double fw = n.force[dw][a] - c * wdot_pred;
+        const bool w_prescribed = n.constraint[dw][a] == Constraint::prescribed;
+        const double mww = mn + gamma_drag * dt * c;
+        // acc_u, acc_w hold the prescribed values where prescribed.
+        const auto [au, aw] =
+            solve_rows(mass, mw, mww, fu, fw, u_prescribed, w_prescribed, acc_u[a], acc_w[a]);
+        acc_u[a] = au;
+        acc_w[a] = aw;
+        const double drag_velocity = w_prescribed ? wdot_pred : wdot_pred + gamma_drag * dt * aw;
+        m.drag_force[dir][a] = c * drag_velocity;
+        n.reaction[du][a] = u_prescribed ? mass * au + mw * aw - fu : 0.0;
+        n.reaction[dw][a] = w_prescribed ? mw * au + mn * aw + c * wdot_pred - n.force[dw][a] : 0.0;
+        if (!std::isfinite(au) || !std::isfinite(aw)) non_finite |= 1;
+      }
     }
   }
   tied_accelerations(m, dt);
   return non_finite == 0;
+}
+
+}  // namespace
+
+bool accelerations(Model& m, double t, double dt) {
+  return m.dry ? accelerations_of<false>(m, t, dt) : accelerations_of<true>(m, t, dt);
 }
 
 void correct(Nodes& nodes, double dt, int dof_count) {
