@@ -11,8 +11,11 @@
 
 #include "physics/materials/neo_hookean_compaction.hpp"
 #include "physics_util.hpp"
+#include "terzaghi_series.hpp"
 
 using namespace otm;
+using test::terzaghi_degree;
+using test::terzaghi_pressure;
 
 namespace {
 
@@ -78,28 +81,6 @@ TEST(LargeStrainConsolidation, SeedColumnReachesExactFinalEquilibrium) {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-double terzaghi_pressure(double zeta, double Tv) {  // Phi, zeta from the drained top
-  if (Tv <= 0.0) return zeta > 0.0 ? 1.0 : 0.0;
-  double sum = 0.0;
-  for (int m = 0; m < 2000; ++m) {
-    const double M = (2 * m + 1) * kPi / 2;
-    sum += 2.0 / M * std::sin(M * zeta) * std::exp(-M * M * Tv);
-    if (M * M * Tv > 40) break;
-  }
-  return sum;
-}
-
-double terzaghi_degree(double Tv) {
-  if (Tv <= 0.0) return 0.0;
-  double sum = 0.0;
-  for (int m = 0; m < 2000; ++m) {
-    const double M = (2 * m + 1) * kPi / 2;
-    sum += 2.0 / (M * M) * std::exp(-M * M * Tv);
-    if (M * M * Tv > 40) break;
-  }
-  return 1.0 - sum;
-}
 
 // Reference §3.2 under q(t) = q half_cosine(t, t_r): r = J obeys a linear diffusion equation,
 // so the ramp is superposed exactly, r = 1 + sum dr_top(t') [1 - Phi(zeta, T - T')].

@@ -11,12 +11,11 @@
 
 #include "physics/mixture.hpp"
 #include "physics_util.hpp"
+#include "terzaghi_series.hpp"
 
 using namespace otm;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // RMS(p - mean of p over the other points within 1.5 h) / RMS(p), at the initial positions.
 double checkerboard_indicator(const Points& points, double spacing) {
@@ -70,16 +69,6 @@ StripResult run_strip(const std::string& smoothing) {
   return result;
 }
 
-double terzaghi_pressure(double zeta, double Tv) {  // p / p0, zeta = z / H from the drained top
-  double sum = 0.0;
-  for (int m = 0; m < 2000; ++m) {
-    const double M = (2 * m + 1) * kPi / 2;
-    sum += 2.0 / M * std::sin(M * zeta) * std::exp(-M * M * Tv);
-    if (M * M * Tv > 40) break;
-  }
-  return sum;
-}
-
 }  // namespace
 
 TEST(PressureSmoothing, NodalRemovesTheCheckerboardNearTheUndrainedLimit) {
@@ -111,33 +100,13 @@ TEST(PressureSmoothing, TerzaghiStillMeetsItsTolerances) {
   const Scene scene = load_scene(test::source_path("input/terzaghi.json"),
                                  {"geometry.width=0.05", "output.vtu=false", "time.end=8.1",
                                   "output.probe_every=1000", "solver.pressure_smoothing=nodal"});
-  const Derived d = derive(scene);
-  const double H = scene.geometry.height, q = 1e4;
-  const double p0 = q * d.storage_modulus / d.undrained_modulus;
-  const double ramp = scene.loads.at(0).time_function.duration;
-  const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
-  std::vector<double> pressure_error(Tv.size(), -1.0);
-  std::size_t next = 0;
-  auto observer = [&](const Model& m) {
-    if (next >= Tv.size()) return;
-    const double t_target = ramp / 2 + Tv[next] * H * H / d.consolidation_coefficient;
-    if (m.time < t_target) return;
-    const double T = (m.time - ramp / 2) * d.consolidation_coefficient / (H * H);
-    double worst = 0.0;
-    for (std::size_t p = 0; p < m.points.count; ++p) {
-      const double zeta = (H - m.points.y0[p]) / H;
-      worst =
-          std::max(worst, std::abs(m.points.pore_pressure[p] / p0 - terzaghi_pressure(zeta, T)));
-    }
-    pressure_error[next++] = worst;
-  };
-  const RunResult r = test::run_quiet(scene, test::temp_dir("terzaghi_nodal"), observer);
-  ASSERT_EQ(r.exit_code, 0) << r.message;
-  ASSERT_EQ(next, Tv.size());
-  for (std::size_t i = 0; i < Tv.size(); ++i) {
-    EXPECT_LE(pressure_error[i], 0.03) << "T_v = " << Tv[i];
-    std::printf("Terzaghi (nodal smoothing) T_v = %.1f: max |p - p_ref| / p0 = %.4f\n", Tv[i],
-                pressure_error[i]);
+  const test::TerzaghiRun run = test::run_terzaghi(scene, "terzaghi_nodal");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.message;
+  ASSERT_EQ(run.samples, run.Tv.size());
+  for (std::size_t i = 0; i < run.Tv.size(); ++i) {
+    EXPECT_LE(run.pressure_error[i], 0.03) << "T_v = " << run.Tv[i];
+    std::printf("Terzaghi (nodal smoothing) T_v = %.1f: max |p - p_ref| / p0 = %.4f\n", run.Tv[i],
+                run.pressure_error[i]);
   }
 }
 
