@@ -13,15 +13,14 @@ embankment body, the peak plastic strain and where it is (initial configuration)
 largest plastic strain within 2 m of the tied lateral sides.
 """
 import csv
-import glob
 import json
 import os
 import sys
 
 import matplotlib
 import numpy as np
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+
+import vtu_frames
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -30,17 +29,10 @@ FOUNDATION_TOP = 10.0  # y of the foundation top of the scenes [m]
 
 
 def last_frame(run):
-    files = sorted(glob.glob(os.path.join(run, "points", "*.vtu")))
-    if not files:
+    if not os.path.exists(os.path.join(run, "points.pvd")):
         sys.exit(f"{run}: no point frames")
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(files[-1])
-    reader.Update()
-    grid = reader.GetOutput()
-    data = grid.GetPointData()
-    field = {data.GetArrayName(i): vtk_to_numpy(data.GetArray(i))
-             for i in range(data.GetNumberOfArrays())}
-    x = vtk_to_numpy(grid.GetPoints().GetData())[:, :2]
+    xyz, field = vtu_frames.last_frame(run)
+    x = xyz[:, :2]
     return x, x - field["displacement"][:, :2], field
 
 

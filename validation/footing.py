@@ -51,13 +51,14 @@ import json
 import math
 import os
 import re
-import xml.etree.ElementTree as ET
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+
+import vtu_frames
 
 HALF_WIDTH = 0.5  # m, footing half-width of the half model
 B = 2 * HALF_WIDTH  # m, footing width
@@ -104,24 +105,17 @@ def read_frames(run_dir, spacing):
     pvd = f"{run_dir}/points.pvd"
     if not os.path.exists(pvd):
         return []
-    from vtk import vtkXMLUnstructuredGridReader
-    from vtk.util.numpy_support import vtk_to_numpy
-
     frames = []
-    for d in ET.parse(pvd).getroot().iter("DataSet"):
-        reader = vtkXMLUnstructuredGridReader()
-        reader.SetFileName(f"{run_dir}/{d.get('file')}")
-        reader.Update()
-        grid = reader.GetOutput()
-        data = grid.GetPointData()
-        if data.GetArray("pore_pressure") is None:
+    for time, path in vtu_frames.read_frames(run_dir):
+        xyz, fields = vtu_frames.read_points(path)
+        if "pore_pressure" not in fields:
             return []
-        xy = vtk_to_numpy(grid.GetPoints().GetData())[:, :2]
-        p = vtk_to_numpy(data.GetArray("pore_pressure"))
-        volume = vtk_to_numpy(data.GetArray("volume"))
-        x0 = xy - vtk_to_numpy(data.GetArray("displacement"))[:, :2]
+        xy = xyz[:, :2]
+        p = fields["pore_pressure"]
+        volume = fields["volume"]
+        x0 = xy - fields["displacement"][:, :2]
         under = (x0[:, 0] <= HALF_WIDTH) & (x0[:, 1] >= PLATE - HALF_WIDTH)
-        frame = {"time": float(d.get("timestep")),
+        frame = {"time": time,
                  "p_under": float(np.sum(p[under] * volume[under]) / np.sum(volume[under]))}
         if spacing is not None:
             band = (x0[:, 1] >= PLATE - 2 * spacing) & (x0[:, 0] >= SURFACE_FROM)

@@ -21,11 +21,12 @@ answer).
 """
 import json
 import math
-import re
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
+
+from otm_runs import load_scene
+from vtu_frames import last_frame, read_frames, read_points
 
 GAMMA_W = 1000 * 9.81
 
@@ -152,41 +153,6 @@ def self_test():
 
 
 # ---- run analysis and plot -------------------------------------------------------------------
-def load_scene(path):
-    return json.loads(re.sub(r"//[^\n]*", "", open(path).read()))
-
-
-def last_frame(run_dir):
-    from vtk import vtkXMLUnstructuredGridReader
-    from vtk.util.numpy_support import vtk_to_numpy
-
-    root = ET.parse(f"{run_dir}/points.pvd").getroot()
-    path = f"{run_dir}/" + list(root.iter("DataSet"))[-1].get("file")
-    reader = vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput().GetPointData()
-    return {data.GetArrayName(i): vtk_to_numpy(data.GetArray(i)) for i in range(data.GetNumberOfArrays())}
-
-
-def read_frames(run_dir):
-    root = ET.parse(f"{run_dir}/points.pvd").getroot()
-    return [(float(d.get("timestep")), f"{run_dir}/{d.get('file')}") for d in root.iter("DataSet")]
-
-
-def read_points(path):
-    from vtk import vtkXMLUnstructuredGridReader
-    from vtk.util.numpy_support import vtk_to_numpy
-
-    reader = vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    grid = reader.GetOutput()
-    data = grid.GetPointData()
-    fields = {data.GetArrayName(i): vtk_to_numpy(data.GetArray(i)) for i in range(data.GetNumberOfArrays())}
-    return vtk_to_numpy(grid.GetPoints().GetData()), fields
-
-
 def analyse(run_dir, scene_path, transient_run, transient_path, mvq, png):
     import matplotlib
 
@@ -205,7 +171,7 @@ def analyse(run_dir, scene_path, transient_run, transient_path, mvq, png):
 
     probes = np.genfromtxt(f"{run_dir}/probes.csv", delimiter=",", names=True)
     t, settlement = probes["time"], -probes["top_y"]
-    frame = last_frame(run_dir)
+    _, frame = last_frame(run_dir)
     total_xx = frame["effective_stress"][:, 0] - frame["pore_pressure"]
     result = {
         "settlement_error": abs(settlement[-1] / s_ref - 1),

@@ -17,24 +17,10 @@ prints one JSON line.
 """
 import json
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
-from vtk import vtkXMLUnstructuredGridReader
-from vtk.util.numpy_support import vtk_to_numpy
 
-
-def last_frame(run_dir, name):
-    root = ET.parse(f"{run_dir}/{name}.pvd").getroot()
-    files = [d.get("file") for d in root.iter("DataSet")]
-    reader = vtkXMLUnstructuredGridReader()
-    reader.SetFileName(f"{run_dir}/{files[-1]}")
-    reader.Update()
-    grid = reader.GetOutput()
-    xyz = vtk_to_numpy(grid.GetPoints().GetData())
-    data = grid.GetPointData()
-    fields = {data.GetArrayName(i): vtk_to_numpy(data.GetArray(i)) for i in range(data.GetNumberOfArrays())}
-    return xyz, fields
+from vtu_frames import last_frame
 
 
 def checkerboard(x, y, p, spacing):

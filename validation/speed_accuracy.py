@@ -36,6 +36,7 @@ import numpy as np
 
 import otm_runs
 import terzaghi
+import vtu_frames
 
 TERZAGHI_TV = (0.1, 0.2, 0.5)
 # The cost measure of the chart: CPU seconds of the run (one thread). summary.json's
@@ -55,11 +56,11 @@ def terzaghi_error(run_dir, scene_path):
     q = -scene["loads"][0]["traction"][1]
     ramp = scene["loads"][0]["time_function"]["duration"]
     p0 = q * Q / (D + Q)
-    frames = terzaghi.read_frames(run_dir)
+    frames = vtu_frames.read_frames(run_dir)
     worst = 0.0
     for Tv_target in TERZAGHI_TV:
         t, path = min(frames, key=lambda f: abs(f[0] - (ramp / 2 + Tv_target * H * H / cv)))
-        xyz, fields = terzaghi.read_points(path)
+        xyz, fields = vtu_frames.read_points(path)
         zeta = (H - (xyz[:, 1] - fields["displacement"][:, 1])) / H
         ref = terzaghi.series_pressure(zeta, (t - ramp / 2) * cv / H**2)
         worst = max(worst, float(np.sqrt(np.mean((fields["pore_pressure"] / p0 - ref) ** 2))))

@@ -7,17 +7,15 @@ usage: /usr/bin/python3 validation/terzaghi.py RUN_DIR SCENE.json OUT.png
 """
 import json
 import math
-import re
 import sys
-import xml.etree.ElementTree as ET
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from vtk import vtkXMLUnstructuredGridReader
-from vtk.util.numpy_support import vtk_to_numpy
+from otm_runs import load_scene
+from vtu_frames import read_frames, read_points
 
 
 def series_pressure(zeta, Tv, terms=400):
@@ -30,28 +28,6 @@ def series_pressure(zeta, Tv, terms=400):
 def series_degree(Tv, terms=400):
     M = (2 * np.arange(terms) + 1) * math.pi / 2
     return 1 - np.sum(2 / M**2 * np.exp(-(M**2) * Tv))
-
-
-def load_scene(path):
-    text = open(path).read()
-    text = re.sub(r"//[^\n]*", "", text)
-    return json.loads(text)
-
-
-def read_frames(run_dir):
-    root = ET.parse(f"{run_dir}/points.pvd").getroot()
-    return [(float(d.get("timestep")), f"{run_dir}/{d.get('file')}") for d in root.iter("DataSet")]
-
-
-def read_points(path):
-    reader = vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    grid = reader.GetOutput()
-    xyz = vtk_to_numpy(grid.GetPoints().GetData())
-    data = grid.GetPointData()
-    fields = {data.GetArrayName(i): vtk_to_numpy(data.GetArray(i)) for i in range(data.GetNumberOfArrays())}
-    return xyz, fields
 
 
 def main():
