@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "physics/materials/drucker_prager.hpp"
+#include "physics/materials/elastic_state.hpp"
 
 using namespace otm;
 
@@ -697,13 +698,8 @@ TEST(DruckerPragerDissipation, NonNegativeAlongConfinedShearPath) {
     int plastic_steps = 0;
     for (int step = 0; step < 200; ++step) {
       const Tensor2 f{1.0, 1e-3, 0.0, 1.0 - 1e-4};  // simple shear with slight compaction
-      const SymTensor& b = state.elastic_b;
       // Trial b^e, as the update forms it, for the principal trial strains.
-      const double fb_xx = f.xx * b.xx + f.xy * b.xy, fb_xy = f.xx * b.xy + f.xy * b.yy;
-      const double fb_yx = f.yx * b.xx + f.yy * b.xy, fb_yy = f.yx * b.xy + f.yy * b.yy;
-      const SymTensor trial{fb_xx * f.xx + fb_xy * f.xy, fb_yx * f.yx + fb_yy * f.yy, b.zz,
-                            fb_xx * f.yx + fb_xy * f.yy};
-      const Vector3 trial_values = principal_values(trial);
+      const Vector3 trial_values = principal_values(push_forward_elastic_b(f, state.elastic_b));
       ReturnMode mode;
       const SymTensor tau = m.update(f, state, &mode);
       const Vector3 new_values = principal_values(state.elastic_b);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "physics/materials/elastic_state.hpp"
+
 // Return map of reference §7.1 (seed slide "Elasto-plastic", Sanavia et al. 2002) in principal
 // logarithmic strains, with the cut-off branch documented in the header. All branches work on
 // std::array and plain doubles: no allocation, no dynamic Eigen types.
@@ -274,12 +276,7 @@ Matrix3 DruckerPrager::principal_tangent(const Vector3& trial_strain, double coh
 }
 
 SymTensor DruckerPrager::update(const Tensor2& f, PlasticState& state, ReturnMode* mode) const {
-  // b^e_tr = f b^e_k f^T on the in-plane block; f_zz = 1 leaves b^e_zz unchanged.
-  const SymTensor& b = state.elastic_b;
-  const double fb_xx = f.xx * b.xx + f.xy * b.xy, fb_xy = f.xx * b.xy + f.xy * b.yy;
-  const double fb_yx = f.yx * b.xx + f.yy * b.xy, fb_yy = f.yx * b.xy + f.yy * b.yy;
-  const SymTensor trial{fb_xx * f.xx + fb_xy * f.xy, fb_yx * f.yx + fb_yy * f.yy, b.zz,
-                        fb_xx * f.yx + fb_xy * f.yy};
+  const SymTensor trial = push_forward_elastic_b(f, state.elastic_b);  // b^e_tr = f b^e_k f^T
   const InPlaneSpectrum principal = spectrum_of(trial);
   const Vector3 trial_strain{0.5 * std::log(principal.value1), 0.5 * std::log(principal.value2),
                              0.5 * std::log(trial.zz)};
