@@ -104,6 +104,7 @@ void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& 
     if (with_water) delta_div_w[p] = g.div_w;
     points.J[p] = J;
     points.volume[p] = J * points.volume0[p];
+    points.porosity[p] = porosity_from_J(points.porosity0[p], J);  // solid mass balance
   }
 }
 
@@ -112,11 +113,9 @@ void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& 
   const long np = static_cast<long>(points.count);
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
-    const double n = porosity_from_J(points.porosity0[p], points.J[p]);
-    points.porosity[p] = n;
     // Incremental form with the current Q (reference §6.4): the seed's
     // p = -Q (div u + div w) + p0 when Q is constant.
-    const double Q = storage_modulus(n, water_bulk, grain_bulk);
+    const double Q = storage_modulus(points.porosity[p], water_bulk, grain_bulk);
     points.pore_pressure[p] -= Q * (delta_ln_J[p] + delta_div_w[p]);
     points.div_w[p] += delta_div_w[p];
   }
@@ -129,9 +128,8 @@ void update_pore_pressure_nodal(Model& m) {
   // The point increments dp = -Q(n) (d ln J + d div w), weighted by the point volume.
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
-    const double n = porosity_from_J(points.porosity0[p], points.J[p]);
-    points.porosity[p] = n;
-    const double Q = storage_modulus(n, m.water_bulk_modulus, m.grain_bulk_modulus);
+    const double Q =
+        storage_modulus(points.porosity[p], m.water_bulk_modulus, m.grain_bulk_modulus);
     m.pressure_increment_V[p] = -Q * (m.delta_ln_J[p] + m.delta_div_w[p]) * points.volume[p];
     points.div_w[p] += m.delta_div_w[p];
   }
@@ -166,13 +164,6 @@ void update_permeability(Points& points, const PermeabilityLaw& law, double k0) 
   }
 }
 
-void update_porosity(Points& points) {
-  const long np = static_cast<long>(points.count);
-#pragma omp parallel for schedule(static)
-  for (long p = 0; p < np; ++p)
-    points.porosity[p] = porosity_from_J(points.porosity0[p], points.J[p]);
-}
-
 void reconnect(Model& m) {
   compute_shape_table(m.points, m.nodes, m.search, m.lme, m.shape);
   if (!m.shape.extended_points.empty()) {
@@ -183,8 +174,7 @@ void reconnect(Model& m) {
 
 namespace {
 
-// Dry single-phase run: the porosity follows the solid mass balance (there is no pore pressure
-// phase to update it), the point mass is the dry mass (1 - n) rho_s V, and only the nodal mass
+// Dry single-phase run: the point mass is the dry mass (1 - n) rho_s V, and only the nodal mass
 // is lumped.
 void lump_dry_masses(Model& m) {
   Points& p = m.points;
@@ -192,9 +182,7 @@ void lump_dry_masses(Model& m) {
   const double rho_s = m.solid_density;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < np; ++i) {
-    const double n = porosity_from_J(p.porosity0[i], p.J[i]);
-    p.porosity[i] = n;
-    p.density[i] = (1.0 - n) * rho_s;
+    p.density[i] = (1.0 - p.porosity[i]) * rho_s;
     m.point_mass[i] = p.density[i] * p.volume[i];
   }
   const ShapeTable& s = m.shape;
@@ -566,10 +554,10 @@ bool explicit_step(Model& m, double dt, PhaseSeconds& seconds) {
   timed(kPredict, [&] { predict(m.nodes, m.prescribed_velocities, t, dt, dofs); });
   timed(kMove, [&] { move(m.nodes, m.points, m.shape); });
   timed(kDeform, [&] { deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w, !m.dry); });
-  if (!m.dry) {  // dry: p stays 0 and lump_masses updates the porosity
+  if (!m.dry) {  // dry: p stays 0
     timed(kPorePressure, [&] {
       if (m.hold_pore_pressure) {
-        update_porosity(m.points);  // drained settling of the geostatic stage
+        // drained settling of the geostatic stage: p held, the porosity follows J (deform)
       } else if (m.nodal_pressure_smoothing) {
         update_pore_pressure_nodal(m);
       } else {

@@ -35,13 +35,14 @@ void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, do
              int dof_count = 4);
 // 2. Nodes move by their increment; points by the interpolated increment (old shape functions).
 void move(Nodes& nodes, Points& points, const ShapeTable& shape);
-// 3. F <- (I + sum du_a (x) grad N_a) F, J, volume; increments of ln J and div w (div w is
-//    left untouched when with_water is false: dry single-phase runs).
-// 3. F <- (I + sum du_a (x) grad N_a) F, J, volume; increments of ln J and div w; the
-//    incremental gradient Delta F is composed into Points::dF* for phase 7.
+// 3. F <- (I + sum du_a (x) grad N_a) F, J, volume, porosity n = 1 - (1 - n0)/J (solid mass
+//    balance); increments of ln J and div w (div w is left untouched when with_water is false:
+//    dry single-phase runs); the incremental gradient Delta F is composed into Points::dF* for
+//    phase 7.
 void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& delta_ln_J,
             Array& delta_div_w, bool with_water = true);
-// 4. Porosity n = 1 - (1 - n0)/J and pore pressure dp = -Q(n) (d ln J + d div w).
+// 4. Pore pressure dp = -Q(n) (d ln J + d div w) with the porosity of phase 3. In the drained
+//    settling of the geostatic stage (Model::hold_pore_pressure) p is held instead.
 void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& delta_div_w,
                           double water_bulk, double grain_bulk);
 // 4'. The same with solver.pressure_smoothing = "nodal": the point increments dp are projected
@@ -51,12 +52,10 @@ void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& 
 void update_pore_pressure_nodal(Model& m);
 //    With a deformation-dependent permeability law, k of every point from its new J.
 void update_permeability(Points& points, const PermeabilityLaw& law, double k0);
-// 4'. Drained settling (Model::hold_pore_pressure): porosity only, pore pressure held.
-void update_porosity(Points& points);
 // 5. Neighbours within the support radius and LME functions at the new positions.
 void reconnect(Model& m);
-// 6. Mixture density and the four lumped nodal quantities of §6.4; in a dry run the porosity
-//    n = 1 - (1 - n0)/J, the dry density (1 - n) rho_s and the nodal mass only.
+// 6. Mixture density and the four lumped nodal quantities of §6.4; in a dry run the dry
+//    density (1 - n) rho_s and the nodal mass only.
 void lump_masses(Model& m);
 // 7. Effective Cauchy stress from the material (state-based models: the point state advances by
 //    Points::dF*, which is reset to I); point stress resultants for the gather; per-point
