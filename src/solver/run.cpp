@@ -371,24 +371,21 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
           metric > metric_at_estimate ? std::sqrt(metric_at_estimate / metric) : 1.0;
       const double free_dt = scene.time.dt ? dt : dt * dt_scale;
       const double step_dt = std::min(free_dt, scene.time.end - m.time);
-      if (!(free_dt >= kSmallestDtFraction * first_dt)) {
-        throw Unstable(
-            "run unstable at step " + std::to_string(m.step) + ", " +
-            format("t = %.6g s: the time step collapsed to %.6g s (critical dt %.6g s), ", m.time,
-                   free_dt, critical.last() * dt_scale) +
-            format("below %g of the first step's %.6g s: some point's LME support has "
-                   "degenerated (the points are tangling)",
-                   kSmallestDtFraction, first_dt));
-      }
-      const bool finite = explicit_step(m, step_dt, seconds);
-      point_steps += static_cast<long>(m.points.count);
-      energy.accumulate_work(m);
       auto unstable = [&](const std::string& why) {
         throw Unstable("run unstable at step " + std::to_string(m.step) + ", " +
                        format("t = %.6g s, dt = %.6g s, critical dt = %.6g s: ", m.time, step_dt,
                               critical.last() * dt_scale) +
                        why);
       };
+      if (!(free_dt >= kSmallestDtFraction * first_dt)) {
+        unstable(
+            format("the time step collapsed below %g of the first step's %.6g s: some "
+                   "point's LME support has degenerated (the points are tangling)",
+                   kSmallestDtFraction, first_dt));
+      }
+      const bool finite = explicit_step(m, step_dt, seconds);
+      point_steps += static_cast<long>(m.points.count);
+      energy.accumulate_work(m);
       if (!finite) unstable("non-finite accelerations");
       if (m.step % kEnergyCheckEvery == 0) {
         energy.update_levels(m);
