@@ -39,3 +39,9 @@ set_tests_properties(Validation.ZcbOracleSelfTest PROPERTIES LABELS unit)
 add_test(NAME Validation.LargeStrainOracleSelfTest
          COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/validation/large_strain.py" --self-test)
 set_tests_properties(Validation.LargeStrainOracleSelfTest PROPERTIES LABELS unit)
+
+# The linearised stability oracle's table for make validate (validation/cases/05_linear_stability.sh).
+add_executable(otmsoil_linear_stability tools/linear_stability_table.cpp)
+target_compile_options(otmsoil_linear_stability PRIVATE ${OTMSOIL_WARNINGS} ${OTMSOIL_OPT})
+target_link_libraries(otmsoil_linear_stability PRIVATE otmsoil_core)
+set_target_properties(otmsoil_linear_stability PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

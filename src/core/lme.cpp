@@ -16,6 +16,23 @@ double LmeSettings::support_radius() const {
   return spacing * std::sqrt(-std::log(tolerance) / gamma);
 }
 
+double LmeSettings::support_level() const {
+  return -std::log(tolerance);
+}
+
+void reset_metric(Points& points, const LmeSettings& settings) {
+  const std::size_t np = points.count;
+  points.metric_xx.assign(np, settings.beta());
+  points.metric_xy.assign(np, 0.0);
+  points.metric_yy.assign(np, settings.beta());
+  for (std::size_t p = 0; p < np; ++p) {
+    const Metric r = square_root(points.be_xx[p], points.be_xy[p], points.be_yy[p]);
+    points.reference_stretch_xx[p] = r.xx;
+    points.reference_stretch_xy[p] = r.xy;
+    points.reference_stretch_yy[p] = r.yy;
+  }
+}
+
 namespace {
 
 std::string failure_message(std::size_t point, double x, double y, const std::string& why) {
@@ -105,14 +122,28 @@ inline double exp_nonpositive(double x) {
   return p * scale;
 }
 
-// Writes the unnormalised weights w_a = exp(f_a - max f) into w, f_a = -beta |d_a|^2 +
+// The quadratic term d^T B d of the prior's exponent: isotropic B = beta I (the classical LME,
+// kept as its own type so that its arithmetic is that of beta |d|^2) or a general metric.
+struct IsotropicPrior {
+  double beta;
+  double quadratic(double dx, double dy) const { return beta * (dx * dx + dy * dy); }
+};
+struct MetricPrior {
+  Metric b;
+  double quadratic(double dx, double dy) const {
+    return dx * (b.xx * dx + 2.0 * b.xy * dy) + b.yy * dy * dy;
+  }
+};
+
+// Writes the unnormalised weights w_a = exp(f_a - max f) into w, f_a = -d_a^T B d_a +
 // lambda . d_a, and returns the moments at lambda.
+template <class Prior>
 inline Moments evaluate(const double* __restrict dx, const double* __restrict dy, int count,
-                        double beta, double lx, double ly, double* __restrict w) {
+                        const Prior& prior, double lx, double ly, double* __restrict w) {
   double f_max = -std::numeric_limits<double>::infinity();
 #pragma omp simd reduction(max : f_max)
   for (int i = 0; i < count; ++i) {
-    const double f = lx * dx[i] + ly * dy[i] - beta * (dx[i] * dx[i] + dy[i] * dy[i]);
+    const double f = lx * dx[i] + ly * dy[i] - prior.quadratic(dx[i], dy[i]);
     w[i] = f;
     f_max = f > f_max ? f : f_max;
   }
@@ -149,11 +180,12 @@ struct Newton {
 
 // Safeguarded Newton iteration on log Z from lambda (updated in place). On convergence, w and
 // m hold the weights and moments at the final lambda.
-Newton newton(const double* dx, const double* dy, int count, double beta, double max_distance,
-              double tolerance2, int max_iterations, double& lx, double& ly, double* w,
-              Moments& m) {
+template <class Prior>
+Newton newton(const double* dx, const double* dy, int count, const Prior& prior,
+              double max_distance, double tolerance2, int max_iterations, double& lx, double& ly,
+              double* w, Moments& m) {
   if (!std::isfinite(lx) || !std::isfinite(ly)) return {Outcome::not_converged, 0};
-  m = evaluate(dx, dy, count, beta, lx, ly, w);
+  m = evaluate(dx, dy, count, prior, lx, ly, w);
   for (int iteration = 0;; ++iteration) {
     if (!m.positive_definite()) return {Outcome::singular, iteration};
     const double r2 = m.r2();
@@ -172,7 +204,7 @@ Newton newton(const double* dx, const double* dy, int count, double beta, double
     const bool full_step = -(m.rx * step_x + m.ry * step_y) < kFullStepDecrement;
     double t = std::min(1.0, kMaxExponentStep / (step_length * max_distance));
     for (int halving = 0;; ++halving) {
-      const Moments trial = evaluate(dx, dy, count, beta, lx + t * step_x, ly + t * step_y, w);
+      const Moments trial = evaluate(dx, dy, count, prior, lx + t * step_x, ly + t * step_y, w);
       if (full_step || trial.r2() < r2 || trial.log_z < m.log_z) {
         m = trial;
         break;
@@ -191,9 +223,10 @@ struct Solution {
   double inverse_metric_trace = 0.0;  // tr J^-1, J = sum p_a d_a (x) d_a [1/m^2]
 };
 
+template <class Prior>
 Solution solve_lme(double x, double y, const double* nx, const double* ny, int count,
-                   const LmeSettings& settings, double lambda[2], double* N, double* dNdx,
-                   double* dNdy) {
+                   const LmeSettings& settings, const Prior& prior, double lambda[2], double* N,
+                   double* dNdx, double* dNdy) {
   if (count <= 0) return {Outcome::no_neighbours, 0};
   // d_a = x - x_a lives in the gradient arrays until the gradients overwrite it.
   double* __restrict dx = dNdx;
@@ -205,18 +238,17 @@ Solution solve_lme(double x, double y, const double* nx, const double* ny, int c
     max_distance2 = std::max(max_distance2, dx[i] * dx[i] + dy[i] * dy[i]);
   }
   const double max_distance = std::sqrt(max_distance2);
-  const double beta = settings.beta();
   const double tolerance = settings.newton_tolerance * settings.spacing;
   const double tolerance2 = tolerance * tolerance;
 
   double lx = lambda[0], ly = lambda[1];
   Moments m;
   Newton result =
-      newton(dx, dy, count, beta, max_distance, tolerance2, settings.max_iterations, lx, ly, N, m);
+      newton(dx, dy, count, prior, max_distance, tolerance2, settings.max_iterations, lx, ly, N, m);
   int iterations = result.iterations;
   if (result.outcome != Outcome::converged && (lambda[0] != 0.0 || lambda[1] != 0.0)) {
     lx = ly = 0.0;  // a stale warm start: retry once from the cold start
-    result = newton(dx, dy, count, beta, max_distance, tolerance2, settings.max_iterations, lx, ly,
+    result = newton(dx, dy, count, prior, max_distance, tolerance2, settings.max_iterations, lx, ly,
                     N, m);
     iterations += result.iterations;
   }
@@ -244,7 +276,12 @@ Solution solve_lme(double x, double y, const double* nx, const double* ny, int c
   lx += dlx;
   ly += dly;
 
-  // grad p_a = -p_a J^-1 d_a with J of the final p.
+  // grad p_a = -p_a J^-1 d_a with J of the final p, for any metric B held constant at the point
+  // (reference §6.5). With f_a = -d_a^T B d_a + lambda . d_a, p_a = exp(f_a) / Z and
+  // L = d lambda* / dx: df_a/dx = -2 B d_a + lambda + L^T d_a, and sum_b p_b df_b/dx = lambda
+  // because r = sum p_b d_b = 0, so grad p_a = p_a (-2 B d_a + L^T d_a). Differentiating r = 0,
+  // sum_a p_a [I + d_a (x) (-2 B d_a + L^T d_a)] = 0, gives I - 2 J B + J L = 0, i.e.
+  // L = 2 B - J^-1 (symmetric), hence grad p_a = -p_a J^-1 d_a: B drops out.
   const double jxx = sxx - sx * sx, jxy = sxy - sx * sy, jyy = syy - sy * sy;
   const double det = jxx * jyy - jxy * jxy;
   if (!(jxx > 0.0 && jyy > 0.0 && det > kDetTolerance * jxx * jyy)) {
@@ -261,6 +298,34 @@ Solution solve_lme(double x, double y, const double* nx, const double* ny, int c
   lambda[0] = lx;
   lambda[1] = ly;
   return {Outcome::converged, iterations, ixx + iyy};
+}
+
+Metric point_metric(const Points& points, std::size_t p) {
+  return {points.metric_xx[p], points.metric_xy[p], points.metric_yy[p]};
+}
+
+// LME at material point p over the given nodes, with the point's prior.
+Solution solve_at_point(const Points& points, std::size_t p, const LmeSettings& settings,
+                        const double* nx, const double* ny, int count, double lambda[2], double* N,
+                        double* dNdx, double* dNdy) {
+  if (settings.metric == LmeMetric::isotropic) {
+    return solve_lme(points.x[p], points.y[p], nx, ny, count, settings,
+                     IsotropicPrior{settings.beta()}, lambda, N, dNdx, dNdy);
+  }
+  return solve_lme(points.x[p], points.y[p], nx, ny, count, settings,
+                   MetricPrior{point_metric(points, p)}, lambda, N, dNdx, dNdy);
+}
+
+// The nodes of point p's support: within the support radius (isotropic), or within the ellipse
+// d^T B_p d <= -ln(tol) of its metric.
+void query_support(const NeighbourSearch& search, const Points& points, std::size_t p,
+                   const LmeSettings& settings, std::vector<int>& out) {
+  if (settings.metric == LmeMetric::isotropic) {
+    search.query(points.x[p], points.y[p], out);
+  } else {
+    search.query_ellipse(points.x[p], points.y[p], point_metric(points, p),
+                         settings.support_level(), out);
+  }
 }
 
 const char* describe(Outcome outcome) {
@@ -340,8 +405,8 @@ void retry_with_previous_neighbours(Points& points, const Nodes& nodes, const Lm
     r.dNdx.resize(r.node.size());
     r.dNdy.resize(r.node.size());
     double lambda[2] = {points.lambda_x[p], points.lambda_y[p]};
-    const Solution s = solve_lme(points.x[p], points.y[p], nx.data(), ny.data(), count, settings,
-                                 lambda, r.N.data(), r.dNdx.data(), r.dNdy.data());
+    const Solution s = solve_at_point(points, p, settings, nx.data(), ny.data(), count, lambda,
+                                      r.N.data(), r.dNdx.data(), r.dNdy.data());
     if (s.outcome != Outcome::converged) {
       invalidate();
       throw LmeFailure(
@@ -402,8 +467,59 @@ void retry_with_previous_neighbours(Points& points, const Nodes& nodes, const Lm
 int lme_shape_functions(double x, double y, const double* nx, const double* ny, int count,
                         const LmeSettings& settings, double lambda[2], double* N, double* dNdx,
                         double* dNdy) {
-  const Solution s = solve_lme(x, y, nx, ny, count, settings, lambda, N, dNdx, dNdy);
+  const Solution s = solve_lme(x, y, nx, ny, count, settings, IsotropicPrior{settings.beta()},
+                               lambda, N, dNdx, dNdy);
   return s.outcome == Outcome::converged ? s.iterations : -1;
+}
+
+int lme_shape_functions(double x, double y, const double* nx, const double* ny, int count,
+                        const LmeSettings& settings, const Metric& metric, double lambda[2],
+                        double* N, double* dNdx, double* dNdy) {
+  const Solution s =
+      solve_lme(x, y, nx, ny, count, settings, MetricPrior{metric}, lambda, N, dNdx, dNdy);
+  return s.outcome == Outcome::converged ? s.iterations : -1;
+}
+
+void lme_linearisation(const double* dx, const double* dy, const double* N, int count,
+                       const double lambda[2], const Metric& b, const double* ddx,
+                       const double* ddy, const Metric& db, double* dN, double* ddNdx,
+                       double* ddNdy) {
+  double jxx = 0.0, jxy = 0.0, jyy = 0.0;
+  for (int a = 0; a < count; ++a) {
+    jxx += N[a] * dx[a] * dx[a];
+    jxy += N[a] * dx[a] * dy[a];
+    jyy += N[a] * dy[a] * dy[a];
+  }
+  const double inv_det = 1.0 / (jxx * jyy - jxy * jxy);
+  const double ixx = jyy * inv_det, ixy = -jxy * inv_det, iyy = jxx * inv_det;
+  // e_a into dN for now; its mean, and sum N e d + sum N dd.
+  double mean_e = 0.0, cx = 0.0, cy = 0.0;
+  for (int a = 0; a < count; ++a) {
+    const double bdx = b.xx * dx[a] + b.xy * dy[a], bdy = b.xy * dx[a] + b.yy * dy[a];
+    const double e =
+        lambda[0] * ddx[a] + lambda[1] * ddy[a] - 2.0 * (bdx * ddx[a] + bdy * ddy[a]) -
+        (dx[a] * (db.xx * dx[a] + db.xy * dy[a]) + dy[a] * (db.xy * dx[a] + db.yy * dy[a]));
+    dN[a] = e;
+    mean_e += N[a] * e;
+    cx += N[a] * (e * dx[a] + ddx[a]);
+    cy += N[a] * (e * dy[a] + ddy[a]);
+  }
+  const double dlx = -(ixx * cx + ixy * cy), dly = -(ixy * cx + iyy * cy);
+  double djxx = 0.0, djxy = 0.0, djyy = 0.0;
+  for (int a = 0; a < count; ++a) {
+    dN[a] = N[a] * (dx[a] * dlx + dy[a] * dly + dN[a] - mean_e);
+    djxx += dN[a] * dx[a] * dx[a] + 2.0 * N[a] * ddx[a] * dx[a];
+    djxy += dN[a] * dx[a] * dy[a] + N[a] * (ddx[a] * dy[a] + dx[a] * ddy[a]);
+    djyy += dN[a] * dy[a] * dy[a] + 2.0 * N[a] * ddy[a] * dy[a];
+  }
+  for (int a = 0; a < count; ++a) {
+    // J^-1 d_a N_a = -grad N_a; the vector in brackets: dN d + N dd - dJ (J^-1 N d).
+    const double gx = N[a] * (ixx * dx[a] + ixy * dy[a]), gy = N[a] * (ixy * dx[a] + iyy * dy[a]);
+    const double vx = dN[a] * dx[a] + N[a] * ddx[a] - (djxx * gx + djxy * gy);
+    const double vy = dN[a] * dy[a] + N[a] * ddy[a] - (djxy * gx + djyy * gy);
+    ddNdx[a] = -(ixx * vx + ixy * vy);
+    ddNdy[a] = -(ixy * vx + iyy * vy);
+  }
 }
 
 void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& search,
@@ -412,13 +528,17 @@ void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& se
       !(settings.tolerance < 1.0)) {
     throw std::invalid_argument("compute_shape_table: invalid LME settings");
   }
-  if (search.radius() < settings.support_radius() * (1.0 - 1e-12)) {
+  if (settings.metric == LmeMetric::isotropic &&
+      search.radius() < settings.support_radius() * (1.0 - 1e-12)) {
     throw std::invalid_argument(
         "compute_shape_table: the neighbour search radius is smaller than the LME support radius");
   }
   const std::size_t np = points.count;
   if (points.x.size() != np || points.y.size() != np || points.lambda_x.size() != np ||
-      points.lambda_y.size() != np) {
+      points.lambda_y.size() != np ||
+      (settings.metric != LmeMetric::isotropic &&
+       (points.metric_xx.size() != np || points.metric_xy.size() != np ||
+        points.metric_yy.size() != np))) {
     throw std::invalid_argument("compute_shape_table: point arrays do not match points.count");
   }
   if (np > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
@@ -464,7 +584,7 @@ void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& se
     scratch.point_nodes.clear();
     StiffestPoint thread_stiffest;
     for (std::size_t p = begin; p < end; ++p) {
-      search.query(points.x[p], points.y[p], scratch.neighbours);
+      query_support(search, points, p, settings, scratch.neighbours);
       scratch.point_nodes.insert(scratch.point_nodes.end(), scratch.neighbours.begin(),
                                  scratch.neighbours.end());
       table.offset[p + 1] = static_cast<int>(scratch.neighbours.size());
@@ -502,9 +622,9 @@ void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& se
       }
       list += count;
       double lambda[2] = {points.lambda_x[p], points.lambda_y[p]};
-      const Solution s = solve_lme(points.x[p], points.y[p], scratch.nx.data(), scratch.ny.data(),
-                                   count, settings, lambda, table.N.data() + first,
-                                   table.dNdx.data() + first, table.dNdy.data() + first);
+      const Solution s = solve_at_point(points, p, settings, scratch.nx.data(), scratch.ny.data(),
+                                        count, lambda, table.N.data() + first,
+                                        table.dNdx.data() + first, table.dNdy.data() + first);
       if (s.outcome != Outcome::converged) {
         record_failure(p, s.outcome);
         continue;

@@ -1,13 +1,15 @@
 // Local maximum-entropy shape functions (Arroyo & Ortiz 2006; seed slide "Local Max-Ent"):
-//   p_a(x) = exp(-beta |x - x_a|^2 + lambda . (x - x_a)) / Z(x, lambda),
+//   p_a(x) = exp(-d_a^T B d_a + lambda . d_a) / Z(x, lambda),  d_a = x - x_a,
+// with B = beta I (isotropic) or a per-point metric (core/lme_metric.hpp, reference §6.5),
 // lambda* minimising log Z by Newton's method (warm start, safeguarded, reference §6.1),
-// grad p_a = -p_a J^{-1} (x - x_a).
+// grad p_a = -p_a J^{-1} d_a for either.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/lme_metric.hpp"
 #include "core/neighbours.hpp"
 #include "core/shape_table.hpp"
 #include "core/state.hpp"
@@ -20,10 +22,14 @@ struct LmeSettings {
   double spacing = 1.0;             // nominal node spacing h [m]
   double newton_tolerance = 1e-12;  // stop when |r| < newton_tolerance * h
   int max_iterations = 50;
+  // isotropic: B = beta I; otherwise each point's own B (Points::metric_*), h = h0.
+  LmeMetric metric = LmeMetric::isotropic;
 
   double beta() const { return gamma / (spacing * spacing); }
   // r = sqrt(-ln(tol) / beta) (seed slide "Optimal Transportation Meshfree").
   double support_radius() const;
+  // -ln(tol): the support is d^T B d <= support_level().
+  double support_level() const;
 };
 
 // A point whose Newton iteration did not converge (e.g. outside the nodes' convex hull).
@@ -40,11 +46,34 @@ class LmeFailure : public std::runtime_error {
 int lme_shape_functions(double x, double y, const double* nx, const double* ny, int count,
                         const LmeSettings& settings, double lambda[2], double* N, double* dNdx,
                         double* dNdy);
+// The same with the prior's metric B instead of settings.beta() I.
+int lme_shape_functions(double x, double y, const double* nx, const double* ny, int count,
+                        const LmeSettings& settings, const Metric& metric, double lambda[2],
+                        double* N, double* dNdx, double* dNdy);
 
-// Phase 5 of the explicit algorithm ("reconnect"): neighbours of every point within the
-// support radius and their LME functions at the current positions, into `table` (CSR and
-// transpose). Warm-starts from points.lambda_x/y and stores the new multipliers there.
-// Parallel over points; the result does not depend on the thread count.
+// Linearisation of the LME functions at one point (reference §6.5): given the converged N_a at
+// d_a = x - x_a (J = sum N d (x) d, r = 0), the multiplier lambda and the metric B, and
+// variations delta d_a of the offsets and delta B of the metric, writes delta N_a and
+// delta grad N_a (count each). With f_a = lambda . d_a - d_a^T B d_a and
+// e_a = lambda . dd_a - 2 d_a^T B dd_a - d_a^T dB d_a, the constraint r = 0 gives
+// delta lambda = -J^-1 (sum N e d + sum N dd), delta N_a = N_a (d_a . delta lambda + e_a - <e>),
+// and grad N_a = -N_a J^-1 d_a gives
+// delta grad N_a = -J^-1 (delta N_a d_a + N_a dd_a - delta J J^-1 N_a d_a),
+// delta J = sum (delta N d (x) d + N (dd (x) d + d (x) dd)).
+void lme_linearisation(const double* dx, const double* dy, const double* N, int count,
+                       const double lambda[2], const Metric& metric, const double* ddx,
+                       const double* ddy, const Metric& delta_metric, double* dN, double* ddNdx,
+                       double* ddNdy);
+
+// Makes the current configuration the reference of every point's metric: B = beta I and, for
+// the elastic metric, R0 = (in-plane b^e)^(1/2) (at the start, and after the geostatic reset).
+void reset_metric(Points& points, const LmeSettings& settings);
+
+// Phase 5 of the explicit algorithm ("reconnect"): neighbours of every point within its
+// support (the support radius, or the ellipse of the point's metric) and their LME functions at
+// the current positions, into `table` (CSR and transpose). Warm-starts from points.lambda_x/y and
+// stores the new multipliers there. Parallel over points; the result does not depend on the thread
+// count.
 //
 // Fallback: a point that, in a badly distorted region, falls outside the convex hull of the
 // nodes within its support radius is retried with those nodes joined to its previous

@@ -18,6 +18,13 @@ inline double squared_distance(double xa, double ya, double x, double y) {
   return dx * dx + dy * dy;
 }
 
+// The ellipse test shared by all methods: d^T B d with d = x_a - x (the sign does not matter).
+inline double metric_distance(const Metric& b, double xa, double ya, double x, double y) {
+  const double dx = xa - x;
+  const double dy = ya - y;
+  return dx * (b.xx * dx + 2.0 * b.xy * dy) + b.yy * dy * dy;
+}
+
 // Results are short (20-40 ids) and made of runs that are already ascending (one per cell),
 // where insertion sort beats std::sort.
 void sort_small(std::vector<int>& ids) {
@@ -78,6 +85,27 @@ struct CurrentPositionFilter {
   }
 };
 
+// The same with the ellipse d^T B d <= level at the current positions.
+struct CurrentEllipseFilter {
+  const double* x;
+  const double* y;
+  double query_x, query_y;
+  Metric metric;
+  double level;
+  double search_radius2;
+  std::vector<int>* out;
+
+  std::size_t size() const { return out->size(); }
+  bool full() const { return true; }
+  double worstDist() const { return search_radius2; }
+  bool addPoint(double /*distance at build*/, std::uint32_t i) {
+    if (metric_distance(metric, x[i], y[i], query_x, query_y) <= level) {
+      out->push_back(static_cast<int>(i));
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 struct NeighbourSearch::Impl {
@@ -100,6 +128,8 @@ struct NeighbourSearch::Impl {
   void build_cells(double radius, double skin);
   void refresh_cell_positions();
   void query_cells(double qx, double qy, double radius2, std::vector<int>& out) const;
+  void query_cells_ellipse(double qx, double qy, const Metric& metric, double level, double reach_x,
+                           double reach_y, std::vector<int>& out) const;
 };
 
 void NeighbourSearch::Impl::build_cells(double radius, double skin) {
@@ -188,6 +218,43 @@ void NeighbourSearch::Impl::query_cells(double qx, double qy, double radius2,
   sort_small(out);
 }
 
+void NeighbourSearch::Impl::query_cells_ellipse(double qx, double qy, const Metric& metric,
+                                                double level, double reach_x, double reach_y,
+                                                std::vector<int>& out) const {
+  if (nx == 0) return;
+  // Cells that can hold a node whose build position lies within the reach of the query.
+  const double lo_x = std::floor((qx - reach_x - x_min) / cell_size);
+  const double hi_x = std::floor((qx + reach_x - x_min) / cell_size);
+  const double lo_y = std::floor((qy - reach_y - y_min) / cell_size);
+  const double hi_y = std::floor((qy + reach_y - y_min) / cell_size);
+  // Written so that NaN queries also return nothing.
+  if (!(hi_x >= 0.0 && lo_x < nx && hi_y >= 0.0 && lo_y < ny)) return;
+  const int ix0 = static_cast<int>(std::max(lo_x, 0.0));
+  const int ix1 = static_cast<int>(std::min(hi_x, nx - 1.0));
+  const int iy0 = static_cast<int>(std::max(lo_y, 0.0));
+  const int iy1 = static_cast<int>(std::min(hi_y, ny - 1.0));
+  std::size_t candidates = 0;
+  for (int row = iy0; row <= iy1; ++row) {
+    candidates +=
+        static_cast<std::size_t>(cell_offset[row * nx + ix1 + 1] - cell_offset[row * nx + ix0]);
+  }
+  out.resize(candidates);
+  int* kept = out.data();
+  std::size_t count = 0;
+  const int* ids = cell_nodes.data();
+  const double* cx = cell_x.data();
+  const double* cy = cell_y.data();
+  for (int row = iy0; row <= iy1; ++row) {
+    const int end = cell_offset[row * nx + ix1 + 1];
+    for (int k = cell_offset[row * nx + ix0]; k < end; ++k) {
+      kept[count] = ids[k];
+      count += metric_distance(metric, cx[k], cy[k], qx, qy) <= level ? 1 : 0;
+    }
+  }
+  out.resize(count);
+  sort_small(out);
+}
+
 NeighbourSearch::NeighbourSearch(Method method, double radius, double skin)
     : method_(method), radius_(radius), skin_(skin), impl_(std::make_unique<Impl>()) {
   if (!(radius > 0.0) || !std::isfinite(radius)) {
@@ -258,6 +325,48 @@ void NeighbourSearch::query(double x, double y, std::vector<int>& out) const {
   const double point[2] = {x, y};
   s.tree->radiusSearchCustomCallback(point, filter, nanoflann::SearchParams(32, 0.0f, false));
   sort_small(out);
+}
+
+void NeighbourSearch::query_ellipse(double x, double y, const Metric& metric, double level,
+                                    std::vector<int>& out) const {
+  out.clear();
+  const Impl& s = *impl_;
+  if (!s.built) return;
+  if (!(metric.xx > 0.0 && metric.yy > 0.0 && metric.det() > 0.0 && level > 0.0)) {
+    throw std::invalid_argument(
+        "NeighbourSearch::query_ellipse: the metric must be positive "
+        "definite and the level positive");
+  }
+  // The ellipse at the current positions lies in its bounding box; a node that is inside it
+  // now was within skin/2 more of it at the build.
+  const HalfWidths box = support_half_widths(metric, level);
+  const double margin = 1.0 + kMargin;
+  if (method_ == Method::cell_list) {
+    s.query_cells_ellipse(x, y, metric, level, (box.x + 0.5 * skin_) * margin,
+                          (box.y + 0.5 * skin_) * margin, out);
+    return;
+  }
+  if (!std::isfinite(x) || !std::isfinite(y)) return;
+  const double search_radius = (std::sqrt(level / metric.smallest()) + 0.5 * skin_) * margin;
+  CurrentEllipseFilter filter{
+      s.x.data(), s.y.data(), x, y, metric, level, search_radius * search_radius, &out};
+  const double point[2] = {x, y};
+  s.tree->radiusSearchCustomCallback(point, filter, nanoflann::SearchParams(32, 0.0f, false));
+  sort_small(out);
+}
+
+void brute_force_neighbours(const std::vector<double>& node_x, const std::vector<double>& node_y,
+                            double x, double y, const Metric& metric, double level,
+                            std::vector<int>& out) {
+  if (node_x.size() != node_y.size()) {
+    throw std::invalid_argument("brute_force_neighbours: x and y sizes differ");
+  }
+  out.clear();
+  for (std::size_t a = 0; a < node_x.size(); ++a) {
+    if (metric_distance(metric, node_x[a], node_y[a], x, y) <= level) {
+      out.push_back(static_cast<int>(a));
+    }
+  }
 }
 
 void brute_force_neighbours(const std::vector<double>& node_x, const std::vector<double>& node_y,

@@ -1,11 +1,13 @@
-// Nodes within a fixed radius of a query point: a uniform cell list (flat CSR bins) or a
-// nanoflann kd-tree, both with a skin so that the bins/tree are rebuilt only when some
-// node has moved more than skin/2 since the last build.
+// Nodes within a fixed radius of a query point, or within a per-query ellipse: a uniform cell
+// list (flat CSR bins) or a nanoflann kd-tree, both with a skin so that the bins/tree are
+// rebuilt only when some node has moved more than skin/2 since the last build.
 #pragma once
 
 #include <cstddef>
 #include <memory>
 #include <vector>
+
+#include "core/lme_metric.hpp"
 
 namespace otm {
 
@@ -27,6 +29,12 @@ class NeighbourSearch {
   // measured with the positions passed to the last update(). Thread-safe (const).
   void query(double x, double y, std::vector<int>& out) const;
 
+  // The same for the ellipse d^T B d <= level around (x, y), d = (x, y) - x_a, with B
+  // symmetric positive definite: the nodes of a per-point LME support (reference §6.5). Its
+  // bounding box may be larger than `radius`; the cost grows with the box, not the ellipse.
+  void query_ellipse(double x, double y, const Metric& metric, double level,
+                     std::vector<int>& out) const;
+
   double radius() const { return radius_; }
   long rebuilds() const { return rebuilds_; }
 
@@ -38,8 +46,11 @@ class NeighbourSearch {
   std::unique_ptr<Impl> impl_;
 };
 
-// Reference implementation for tests: all nodes within radius, ascending.
+// Reference implementations for tests: all nodes within radius (or the ellipse), ascending.
 void brute_force_neighbours(const std::vector<double>& node_x, const std::vector<double>& node_y,
                             double x, double y, double radius, std::vector<int>& out);
+void brute_force_neighbours(const std::vector<double>& node_x, const std::vector<double>& node_y,
+                            double x, double y, const Metric& metric, double level,
+                            std::vector<int>& out);
 
 }  // namespace otm

@@ -67,10 +67,17 @@ void Points::resize(std::size_t n) {
                    &cohesion,
                    &plastic_strain,
                    &dFxy,
-                   &dFyx}) {
+                   &dFyx,
+                   &metric_xx,
+                   &metric_xy,
+                   &metric_yy,
+                   &reference_stretch_xy}) {
     a->assign(n, 0.0);
   }
-  for (Array* a : {&Fxx, &Fyy, &J, &be_xx, &be_yy, &be_zz, &dFxx, &dFyy}) a->assign(n, 1.0);
+  for (Array* a : {&Fxx, &Fyy, &J, &be_xx, &be_yy, &be_zz, &dFxx, &dFyy, &reference_stretch_xx,
+                   &reference_stretch_yy}) {
+    a->assign(n, 1.0);
+  }
   return_mode.assign(n, 0);
 }
 

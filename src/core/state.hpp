@@ -64,6 +64,10 @@ struct Points {
   Array sxx, syy, szz, sxy;  // effective Cauchy stress sigma', tension positive [Pa]
   Array div_w;               // accumulated div w (log measure), for output
   Array lambda_x, lambda_y;  // LME Lagrange multipliers (warm start) [1/m]
+  // LME metric B of the point's prior (core/lme_metric.hpp) [1/m^2], and for the elastic
+  // metric R0 = (b^e at the reference configuration)^(1/2), in-plane (I for a stress-free start).
+  Array metric_xx, metric_xy, metric_yy;
+  Array reference_stretch_xx, reference_stretch_xy, reference_stretch_yy;
 
   // State of the state-based skeleton models (Hencky, Drucker-Prager; seed slide
   // "Elasto-plastic"): elastic left Cauchy-Green tensor b^e (plane strain, b_zz kept), current

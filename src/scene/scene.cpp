@@ -961,8 +961,12 @@ TimeSpec parse_time(const json& j, const Loc& loc) {
 LmeSpec parse_lme(const json& j, const Loc& loc) {
   using S = LmeSpec::Search;
   static const EnumTable<S> kSearch = {{"cell_list", S::cell_list}, {"kd_tree", S::kd_tree}};
-  Obj o(j, loc, {"gamma", "tolerance", "search", "skin"});
+  static const EnumTable<LmeMetric> kMetric = {{"isotropic", LmeMetric::isotropic},
+                                               {"deformation", LmeMetric::deformation},
+                                               {"elastic", LmeMetric::elastic}};
+  Obj o(j, loc, {"gamma", "tolerance", "search", "skin", "metric"});
   LmeSpec l;
+  l.metric = o.enumeration_or("metric", kMetric, l.metric);
   l.gamma = o.positive_or("gamma", l.gamma);
   l.tolerance = o.number_or("tolerance", l.tolerance);
   check_open(l.tolerance, o.at("tolerance"), 0.0, 1.0);
@@ -979,8 +983,12 @@ SolverSpec parse_solver(const json& j, const Loc& loc) {
                                      {"backward_euler", D::backward_euler}};
   using P = SolverSpec::PressureSmoothing;
   static const EnumTable<P> kSmoothing = {{"none", P::none}, {"nodal", P::nodal}};
-  Obj o(j, loc, {"drag", "pressure_smoothing", "energy_growth_limit", "mass_damping"});
+  using I = SolverSpec::Integration;
+  static const EnumTable<I> kIntegration = {{"point", I::point}, {"consistent", I::consistent}};
+  Obj o(j, loc,
+        {"drag", "pressure_smoothing", "integration", "energy_growth_limit", "mass_damping"});
   SolverSpec s;
+  s.integration = o.enumeration_or("integration", kIntegration, s.integration);
   s.drag = o.enumeration_or("drag", kDrag, s.drag);
   s.pressure_smoothing = o.enumeration_or("pressure_smoothing", kSmoothing, s.pressure_smoothing);
   s.energy_growth_limit = o.number_or("energy_growth_limit", s.energy_growth_limit);

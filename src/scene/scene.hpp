@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/lme_metric.hpp"
 #include "physics/materials/drucker_prager.hpp"
 #include "scene/time_function.hpp"
 
@@ -111,6 +112,8 @@ struct LmeSpec {
   enum class Search { cell_list, kd_tree };
   Search search = Search::cell_list;
   double skin = 0.3;  // neighbour-bin skin as a fraction of the support radius
+  // The prior's metric B (core/lme_metric.hpp, reference §6.5), h0 = geometry.spacing.
+  LmeMetric metric = LmeMetric::elastic;
 };
 
 struct SolverSpec {
@@ -123,6 +126,11 @@ struct SolverSpec {
   // undrained-incompressible limit (input/README.md, "solver").
   enum class PressureSmoothing { none, nodal };
   PressureSmoothing pressure_smoothing = PressureSmoothing::none;
+  // Point quadrature of the nodal forces as it is (point), or with the test-function gradients
+  // corrected per node so that a uniform stress balances its traction exactly (consistent;
+  // core/integration_correction.hpp, input/README.md "solver").
+  enum class Integration { point, consistent };
+  Integration integration = Integration::point;
   double energy_growth_limit = 10.0;  // stability guard factor, see README "Stability"
   double mass_damping = 0.0;          // alpha [1/s]: force -alpha M v (quasi-static phases)
 };

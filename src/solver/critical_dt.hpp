@@ -9,6 +9,18 @@
 
 namespace otm {
 
+// Per-call scratch of apply_stiffness.
+struct StiffnessScratch {
+  Array dN, ddNdx, ddNdy;                // per table entry
+  Array dsxx, dsyy, dsxy, dpv, dvolume;  // per point
+  Array dxi_x, dxi_y;                    // per node
+};
+
+// y = K x, K = -d f / d u: the linearised nodal forces of one explicit step (reconnect
+// included) around the current state, for the nodal field x = (u_x, u_y, w_x, w_y).
+void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<Array, 4>& y,
+                     StiffnessScratch& scratch);
+
 class CriticalTimeStep {
  public:
   // Runs `iterations` power iterations, warm-started from the previous eigenvector, and with

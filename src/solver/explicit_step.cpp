@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/integration_correction.hpp"
 #include "physics/materials/elastic_state.hpp"
 #include "physics/mixture.hpp"
 #include "physics/permeability.hpp"
@@ -74,7 +75,8 @@ void move(Nodes& nodes, Points& points, const ShapeTable& shape) {
 }
 
 void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& delta_ln_J,
-            Array& delta_div_w, bool with_water) {
+            Array& delta_div_w, bool with_water, LmeMetric metric) {
+  const bool push_metric = metric != LmeMetric::isotropic;
   const long np = static_cast<long>(points.count);
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
@@ -105,6 +107,19 @@ void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& 
     points.J[p] = J;
     points.volume[p] = J * points.volume0[p];
     points.porosity[p] = porosity_from_J(points.porosity0[p], J);  // solid mass balance
+    if (push_metric) {
+      // B <- dF^-T B dF^-1 (reference §6.5), and the multiplier with it, lambda <- dF^-T lambda,
+      // which keeps the exponent lambda . d_a and so warm-starts exactly under an affine step.
+      const Metric b = push_forward({points.metric_xx[p], points.metric_xy[p], points.metric_yy[p]},
+                                    fxx, fxy, fyx, fyy);
+      points.metric_xx[p] = b.xx;
+      points.metric_xy[p] = b.xy;
+      points.metric_yy[p] = b.yy;
+      const double inv_det = 1.0 / (fxx * fyy - fxy * fyx);
+      const double lx = points.lambda_x[p], ly = points.lambda_y[p];
+      points.lambda_x[p] = (fyy * lx - fyx * ly) * inv_det;
+      points.lambda_y[p] = (fxx * ly - fxy * lx) * inv_det;
+    }
   }
 }
 
@@ -166,6 +181,10 @@ void update_permeability(Points& points, const PermeabilityLaw& law, double k0) 
 
 void reconnect(Model& m) {
   compute_shape_table(m.points, m.nodes, m.search, m.lme, m.shape);
+  if (m.consistent_integration) {
+    integration_correction(m.shape, m.points.volume, m.nodes, m.boundary_edges, m.lme.spacing,
+                           m.integration);
+  }
   if (!m.shape.extended_points.empty()) {
     m.lme_extended_point_steps += static_cast<long>(m.shape.extended_points.size());
     if (m.lme_first_extended_step < 0) m.lme_first_extended_step = m.step;
@@ -279,9 +298,21 @@ void effective_stress(Model& m) {
   Points& p = m.points;
   const long np = static_cast<long>(p.count);
   const bool with_water = !m.dry;
+  // The elastic metric follows b^e (lme_metric.hpp); for the total-F models b^e = F F^T, which
+  // the push-forward of phase 3 already gives.
+  const bool elastic_metric = m.lme.metric == LmeMetric::elastic && is_state_based(m.material);
+  const double beta = m.lme.beta();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < np; ++i) {
     const SymTensor tau = point_kirchhoff_stress(m, i);
+    if (elastic_metric) {
+      const Metric b =
+          metric_of_stretch(beta, p.be_xx[i], p.be_xy[i], p.be_yy[i], p.reference_stretch_xx[i],
+                            p.reference_stretch_xy[i], p.reference_stretch_yy[i]);
+      p.metric_xx[i] = b.xx;
+      p.metric_xy[i] = b.xy;
+      p.metric_yy[i] = b.yy;
+    }
     const double inv_J = 1.0 / p.J[i];
     p.sxx[i] = tau.xx * inv_J;
     p.syy[i] = tau.yy * inv_J;
@@ -436,9 +467,14 @@ bool accelerations_of(Model& m, double t, double dt) {
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
     // f_u = -integral (sigma' - p I) grad N, f_w = +integral p grad N (reference §6.4).
-    const NodeGather g = gather_of<WithWater>(
-        s, a, m.total_stress_xx_V.data(), m.total_stress_yy_V.data(), m.total_stress_xy_V.data(),
-        WithWater ? m.pore_pressure_V.data() : nullptr);
+    const double* pv = WithWater ? m.pore_pressure_V.data() : nullptr;
+    const NodeGather g =
+        m.consistent_integration
+            ? corrected_gather_of<WithWater>(s, a, m.total_stress_xx_V.data(),
+                                             m.total_stress_yy_V.data(), m.total_stress_xy_V.data(),
+                                             pv, m.integration.xi_x[a], m.integration.xi_y[a])
+            : gather_of<WithWater>(s, a, m.total_stress_xx_V.data(), m.total_stress_yy_V.data(),
+                                   m.total_stress_xy_V.data(), pv);
     const double body_u = n.mass_mixture[a];
     n.external_force[kUx][a] = body_u * gx;
     n.external_force[kUy][a] = body_u * gy;
@@ -553,7 +589,9 @@ bool explicit_step(Model& m, double dt, PhaseSeconds& seconds) {
   const int dofs = m.dry ? 2 : 4;
   timed(kPredict, [&] { predict(m.nodes, m.prescribed_velocities, t, dt, dofs); });
   timed(kMove, [&] { move(m.nodes, m.points, m.shape); });
-  timed(kDeform, [&] { deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w, !m.dry); });
+  timed(kDeform, [&] {
+    deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w, !m.dry, m.lme.metric);
+  });
   if (!m.dry) {  // dry: p stays 0
     timed(kPorePressure, [&] {
       if (m.hold_pore_pressure) {

@@ -96,6 +96,7 @@ void apply_k0_state(Model& m, const Scene& scene, const TopSurface& surface) {
     p.be_zz[i] = b.zz;
     p.be_xy[i] = b.xy;
   }
+  reset_metric(p, m.lme);
 }
 
 GeostaticSummary settle(Model& m, const Scene& scene, bool progress) {
@@ -207,6 +208,7 @@ void reset_to_settled(Model& m, const Scene& scene) {
     p.dFxy[i] = p.dFyx[i] = 0.0;
     p.div_w[i] = 0.0;
   }
+  reset_metric(p, m.lme);
   std::fill(m.plastic_dissipation.begin(), m.plastic_dissipation.end(), 0.0);
   set_hydrostatic_pore_pressure(m, scene.geostatic->water_table);
   m.time = 0.0;

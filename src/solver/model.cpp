@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/integration_correction.hpp"
 #include "physics/mixture.hpp"
 
 namespace otm {
@@ -115,6 +116,10 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.lme.gamma = scene.lme.gamma;
   m.lme.tolerance = scene.lme.tolerance;
   m.lme.spacing = mesh.spacing;
+  m.lme.metric = scene.lme.metric;
+  m.consistent_integration = scene.solver.integration == SolverSpec::Integration::consistent;
+  if (m.consistent_integration) m.boundary_edges = boundary_edges(mesh.triangles);
+  reset_metric(p, m.lme);
   const double radius = m.lme.support_radius();
   m.search = NeighbourSearch(scene.lme.search == LmeSpec::Search::kd_tree
                                  ? NeighbourSearch::Method::kd_tree

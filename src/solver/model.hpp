@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/integration_correction.hpp"
 #include "core/lme.hpp"
 #include "core/neighbours.hpp"
 #include "core/shape_table.hpp"
@@ -87,6 +88,12 @@ struct Model {
   std::array<Array, 4> damping_force;
   // Dashpot force of the absorbing boundaries on u (x, y) of the current step [N].
   std::array<Array, 2> dashpot_force;
+
+  // solver.integration = "consistent" (core/integration_correction.hpp): the body's boundary
+  // edges and the per-node correction of the current step (phase 5).
+  bool consistent_integration = false;
+  std::vector<std::array<int, 2>> boundary_edges;
+  IntegrationCorrection integration;
 
   double time = 0.0;
   long step = 0;

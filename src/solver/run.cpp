@@ -21,6 +21,7 @@
 #include "solver/energy.hpp"
 #include "solver/explicit_step.hpp"
 #include "solver/geostatic.hpp"
+#include "solver/instability_detector.hpp"
 
 namespace otm {
 
@@ -32,8 +33,10 @@ constexpr int kStiffenedPowerIterations = 30;
 // Re-estimate dt_crit once the largest tr J^-1 of the points has grown this much since the
 // last estimate (a distorting point, see the time loop).
 constexpr double kMetricGrowthForNewDt = 1.25;
-// A run whose time step falls below this fraction of its first one stops as unstable.
-constexpr double kSmallestDtFraction = 1e-3;
+// A time step below kLowDtFraction of the first one is reported (log and summary.json, naming
+// the point with the largest tr J^-1); below kSmallestDtFraction the run stops as unstable.
+constexpr double kLowDtFraction = 0.1;
+constexpr double kSmallestDtFraction = 1e-2;
 constexpr int kEnergyCheckEvery = 10;
 // Re-estimate dt_crit early once some point's volume has changed this much since the last
 // estimate (nodes crowd together under compression and Q = K_w / n grows as n falls).
@@ -164,7 +167,7 @@ class Frames {
  public:
   Frames(const std::string& dir, const Discretisation& mesh, std::size_t np, std::size_t nn)
       : points_(dir, "points"), nodes_(dir, "nodes"), triangles_(mesh.triangles) {
-    for (Array* a : {&dx_, &dy_, &vx_, &vy_}) a->assign(np, 0.0);
+    for (Array* a : {&dx_, &dy_, &vx_, &vy_, &anisotropy_}) a->assign(np, 0.0);
     for (Array* a : {&excess_, &zero_}) a->assign(std::max(np, nn), 0.0);
   }
 
@@ -179,6 +182,9 @@ class Frames {
       vx_[i] = v[0];
       vy_[i] = v[1];
       excess_[i] = p.pore_pressure[i] - p.pore_pressure0[i];
+      anisotropy_[i] = m.lme.metric == LmeMetric::isotropic
+                           ? 1.0
+                           : Metric{p.metric_xx[i], p.metric_xy[i], p.metric_yy[i]}.anisotropy();
     }
     const double* z = zero_.data();
     points_.write(
@@ -193,7 +199,8 @@ class Frames {
          {"porosity", {p.porosity.data()}},
          {"volume", {p.volume.data()}},
          {"plastic_strain", {p.plastic_strain.data()}},
-         {"cohesion", {p.cohesion.data()}}});
+         {"cohesion", {p.cohesion.data()}},
+         {"metric_anisotropy", {anisotropy_.data()}}});
     nodes_.write(m.time, n.count, n.x.data(), n.y.data(),
                  {{"u", {n.ux.data(), n.uy.data(), z}},
                   {"w", {n.wx.data(), n.wy.data(), z}},
@@ -207,7 +214,7 @@ class Frames {
  private:
   VtuSeries points_, nodes_;
   std::vector<std::array<int, 3>> triangles_;
-  Array dx_, dy_, vx_, vy_, excess_, zero_;
+  Array dx_, dy_, vx_, vy_, excess_, zero_, anisotropy_;
 };
 
 // ---- progress ----------------------------------------------------------------------------
@@ -251,9 +258,10 @@ double largest_relative_change(const Array& a, const Array& b) {
   return largest;
 }
 
-std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0) {
+template <class... Args>
+std::string format(const char* fmt, Args... args) {
   char buffer[512];
-  std::snprintf(buffer, sizeof buffer, fmt, a, b, c, d);
+  std::snprintf(buffer, sizeof buffer, fmt, args...);
   return buffer;
 }
 
@@ -306,7 +314,15 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   PhaseSeconds seconds{};
   Progress progress(options.progress, scene.time.end);
   std::vector<double> values;
-  double dt = 0.0, first_dt = 0.0;
+  double dt = 0.0, first_dt = 0.0, smallest_dt_fraction = 1.0;
+  struct LowTimeStep {
+    long step;
+    double time, dt;
+    int point;
+    double x, y;
+  };
+  std::optional<LowTimeStep> low_dt;
+  InstabilityDetector detector;
   double loop_seconds = 0.0;
   long point_steps = 0;
 
@@ -377,16 +393,46 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                               critical.last() * dt_scale) +
                        why);
       };
+      const int stiffest = m.shape.stiffest.point;
+      const std::string stiffest_point = stiffest < 0
+                                             ? std::string("no point")
+                                             : format("material point %d at (%.6g, %.6g)", stiffest,
+                                                      m.points.x[stiffest], m.points.y[stiffest]);
       if (!(free_dt >= kSmallestDtFraction * first_dt)) {
         unstable(
-            format("the time step collapsed below %g of the first step's %.6g s: some "
-                   "point's LME support has degenerated (the points are tangling)",
-                   kSmallestDtFraction, first_dt));
+            format("the time step fell below %g of the first step's %.6g s, with the "
+                   "largest LME gradients (tr J^-1) at %s: its support has degenerated",
+                   kSmallestDtFraction, first_dt, stiffest_point.c_str()));
+      }
+      smallest_dt_fraction = std::min(smallest_dt_fraction, free_dt / first_dt);
+      if (free_dt < kLowDtFraction * first_dt && !low_dt) {
+        low_dt = LowTimeStep{m.step,
+                             m.time,
+                             free_dt,
+                             stiffest,
+                             stiffest < 0 ? 0.0 : m.points.x[stiffest],
+                             stiffest < 0 ? 0.0 : m.points.y[stiffest]};
+        if (options.progress) {
+          std::fprintf(stderr,
+                       "otmsoil: warning: at step %ld (t = %.6g s) the time step %.6g s is below "
+                       "%g of the first; the largest LME gradients are at %s "
+                       "(summary.json low_dt)\n",
+                       m.step, m.time, free_dt, kLowDtFraction, stiffest_point.c_str());
+        }
       }
       const bool finite = explicit_step(m, step_dt, seconds);
       point_steps += static_cast<long>(m.points.count);
       energy.accumulate_work(m);
       if (!finite) unstable("non-finite accelerations");
+      if (const auto alarm = detector.check(m.delta_ln_J)) {
+        const std::size_t p = alarm->point;
+        unstable(
+            format("local instability at material point %zu at (%.6g, %.6g): its volume "
+                   "changed by |d ln J| = %.3g in this step, for %d steps beyond %g times "
+                   "its rms %.3g of the steps before plus %g (README \"Stability\")",
+                   p, m.points.x[p], m.points.y[p], alarm->value, InstabilityDetector::kPersistence,
+                   InstabilityDetector::kFactor, alarm->scale, InstabilityDetector::kFloor));
+      }
       if (m.step % kEnergyCheckEvery == 0) {
         energy.update_levels(m);
         const EnergyBalance& e = energy.balance();
@@ -448,6 +494,13 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   summary["dt_first"] = first_dt;
   summary["dt_critical"] = critical.last();
   summary["dt_critical_estimates"] = critical.estimates();
+  summary["dt_smallest_fraction"] = smallest_dt_fraction;
+  if (low_dt) {
+    summary["low_dt"] = {{"step", low_dt->step},   {"time", low_dt->time}, {"dt", low_dt->dt},
+                         {"point", low_dt->point}, {"x", low_dt->x},       {"y", low_dt->y}};
+  } else {
+    summary["low_dt"] = nullptr;
+  }
   summary["points"] = m.points.count;
   summary["nodes"] = m.nodes.count;
   summary["threads"] = omp_get_max_threads();

@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "physics/materials/drucker_prager.hpp"
+#include "physics/materials/elastic_state.hpp"
 #include "physics/materials/hencky.hpp"
 #include "physics/materials/hencky_cauchy.hpp"
 #include "physics/materials/neo_hookean_compaction.hpp"
@@ -56,20 +57,19 @@ inline SymTensor elastic_b_for_stress(const Material& m, const SymTensor& tau) {
   return std::get<Hencky>(m).elastic_b_for_stress(tau);
 }
 
-// Isotropic spatial tangent (per current volume) used by the critical time step estimate; the
-// elastic one (K, G) for Drucker-Prager, whose elastoplastic tangent is never stiffer.
-inline IsotropicTangent tangent(const Material& m, const Tensor2& F) {
-  return std::visit(
-      [&](const auto& model) {
-        using T = std::decay_t<decltype(model)>;
-        if constexpr (std::is_same_v<T, DruckerPrager>) {
-          const double J = F.det();
-          return IsotropicTangent{(model.K - 2.0 * model.G / 3.0) / J, model.G / J};
-        } else {
-          return model.tangent(F);
-        }
-      },
-      m);
+// Elastic trial Kirchhoff stress after a further incremental deformation gradient f, the point's
+// state left unchanged: of f F for the total models, of f b^e f^T (no return map) for the
+// state-based ones. The critical time step linearises it: the elastoplastic response is never
+// stiffer than the elastic trial.
+inline SymTensor trial_kirchhoff_stress(const Material& m, const Tensor2& f, const Tensor2& F,
+                                        const SymTensor& elastic_b) {
+  if (!is_state_based(m)) {
+    return kirchhoff_stress(m, Tensor2{f.xx * F.xx + f.xy * F.yx, f.xx * F.xy + f.xy * F.yy,
+                                       f.yx * F.xx + f.yy * F.yx, f.yx * F.xy + f.yy * F.yy});
+  }
+  const SymTensor b = push_forward_elastic_b(f, elastic_b);
+  if (const auto* dp = std::get_if<DruckerPrager>(&m)) return dp->stress_of(b);
+  return std::get<Hencky>(m).stress_of(b);
 }
 
 }  // namespace otm
