@@ -8,12 +8,25 @@
 
 namespace otm {
 
+double EnergyBalance::residual() const {
+  return kinetic + stored + drag_dissipation + plastic_dissipation + damping_dissipation +
+         absorbed - work() - initial;
+}
+
+double EnergyBalance::level() const {
+  return std::max({std::abs(work()), kinetic + stored, initial});
+}
+
 double EnergyBalance::relative_error() const {
   const double scale = std::max(input, kinetic + stored);
   if (!(scale > 0.0)) return 0.0;
-  return std::abs(kinetic + stored + drag_dissipation + plastic_dissipation + damping_dissipation +
-                  absorbed - external_work - initial) /
-         scale;
+  return std::abs(residual()) / scale;
+}
+
+double EnergyBalance::level_error() const {
+  const double scale = level();
+  if (!(scale > 0.0)) return 0.0;
+  return std::abs(residual()) / scale;
 }
 
 double kinetic_energy(const Model& m) {
@@ -38,6 +51,20 @@ double stored_energy(const Model& m) {
     const double Q = storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
     const double excess = p.pore_pressure[i] - p.pore_pressure0[i];
     return skeleton + p.volume[i] * excess * excess / (2.0 * Q);
+  });
+}
+
+double initial_pore_pressure_work(const Model& m) {
+  if (m.dry) return 0.0;
+  const Points& p = m.points;
+  // The internal forces f_u = -sum (sigma' - p I) V grad N and f_w = sum p V grad N hold
+  // p0 V grad N_a in both equations; their power is sum_p p0 V (div v + div wdot) =
+  // sum_p p0 (dV/dt + V d(div w)/dt). delta ln J and delta div w are the step's increments.
+  return ordered_sum(p.count, [&](std::size_t i) {
+    const double p0 = p.pore_pressure0[i];
+    if (p0 == 0.0) return 0.0;
+    const double V = p.volume[i], V_start = V * std::exp(-m.delta_ln_J[i]);
+    return p0 * ((V - V_start) + 0.5 * (V + V_start) * m.delta_div_w[i]);
   });
 }
 
@@ -85,6 +112,7 @@ void EnergyMonitor::accumulate_work(const Model& m) {
   }
   const double plastic =
       ordered_sum(m.points.count, [&](std::size_t i) { return m.plastic_dissipation[i]; });
+  const double pressure0_work = initial_pore_pressure_work(m);
   // Trapezoidal like the work; the dashpot force opposes the motion, so this is >= 0.
   const double absorbed =
       m.absorbing_boundaries.empty() ? 0.0 : -ordered_sum(n.count, [&](std::size_t a) {
@@ -102,10 +130,11 @@ void EnergyMonitor::accumulate_work(const Model& m) {
   if (!m.absorbing_boundaries.empty()) previous_dashpot_ = m.dashpot_force;
   balance_.absorbed += absorbed;
   balance_.external_work += work;
+  balance_.initial_pore_pressure_work += pressure0_work;
   balance_.damping_dissipation += damping;
   balance_.plastic_dissipation += plastic;
   balance_.drag_dissipation += dissipation;
-  balance_.input += std::abs(work);
+  balance_.input += std::abs(work + pressure0_work);
 }
 
 void EnergyMonitor::update_levels(const Model& m) {

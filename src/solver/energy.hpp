@@ -1,5 +1,6 @@
-// The run's own verification figure: kinetic + stored + drag-dissipated energy against the
-// work of the external forces (loads, body forces, supports) and the initial energy.
+// The run's own verification figure: kinetic + stored + dissipated energy against the work of
+// the external forces (loads, body forces, supports), the work of the initial pore pressure and
+// the initial energy.
 #pragma once
 
 #include <array>
@@ -16,11 +17,24 @@ struct EnergyBalance {
   double damping_dissipation = 0.0;  // integral of the mass-damping force . (du, dw) [J/m]
   double absorbed = 0.0;             // -integral of dashpot force . du (absorbing boundaries) [J/m]
   double external_work = 0.0;        // integral of (external + support forces) . du, dw [J/m]
-  double initial = 0.0;              // kinetic + stored at the start [J/m]
-  double input = 0.0;                // initial + sum of |work increments|: the energy budget [J/m]
+  // Work of the internal force of the initial pore pressure p0: the force term uses the total
+  // p = p0 + (p - p0), the stored energy only (p - p0)^2 V / 2Q, so the p0 part is counted here,
+  // sum over steps and points of p0 (delta V + V delta div w) [J/m].
+  double initial_pore_pressure_work = 0.0;
+  double initial = 0.0;  // kinetic + stored at the start [J/m]
+  double input = 0.0;    // initial + sum of |work increments|: the energy budget [J/m]
 
-  // |kinetic + stored + dissipations + absorbed - work - initial| / max(budget, kinetic + stored).
+  // W: external work + work of the initial pore pressure [J/m].
+  double work() const { return external_work + initial_pore_pressure_work; }
+  // kinetic + stored + dissipations + absorbed - W - initial [J/m]: 0 for an exact balance.
+  double residual() const;
+  // max(|W|, kinetic + stored, initial): the largest energy level of the run [J/m].
+  double level() const;
+  // |residual| / max(budget, kinetic + stored). The budget (initial + sum |delta W|) grows
+  // without bound under harmonic loading, so this figure shrinks with the run's length.
   double relative_error() const;
+  // |residual| / level(): does not shrink with the run's length.
+  double level_error() const;
 };
 
 double kinetic_energy(const Model& m);
@@ -40,5 +54,10 @@ class EnergyMonitor {
   std::array<Array, 4> previous_damping_;
   std::array<Array, 2> previous_dashpot_;
 };
+
+// Work of the initial pore pressure over the last step, sum_p p0 (delta V + V_mid delta div w)
+// (Model::delta_ln_J and delta_div_w of the step, V_mid the mean of the step's volumes); 0 for
+// a dry model. In point order: independent of the thread count.
+double initial_pore_pressure_work(const Model& m);
 
 }  // namespace otm

@@ -468,9 +468,14 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                        {"plastic_dissipation", e.plastic_dissipation},
                        {"damping_dissipation", e.damping_dissipation},
                        {"external_work", e.external_work},
+                       {"initial_pore_pressure_work", e.initial_pore_pressure_work},
                        {"absorbed", e.absorbed},
                        {"initial", e.initial},
-                       {"balance_error", e.relative_error()}};
+                       {"residual", e.residual()},
+                       {"budget", e.input},
+                       {"level", e.level()},
+                       {"balance_error", e.relative_error()},
+                       {"balance_error_level", e.level_error()}};
   if (geostatic) {
     summary["initial_state"] = {{"type", "geostatic"},
                                 {"water_table", geostatic->water_table},

@@ -172,3 +172,26 @@ TEST(Embankment, ContractantSoilBuildsMorePorePressureAndSettlesMore) {
     EXPECT_LT(r->boundary_plastic_strain, 0.1 * r->peak_plastic_strain);
   }
 }
+
+// The energy balance of the default scene's geostatic-then-shaking run (coarse, 1 s = 5
+// periods): within 1% of the run's energy level max(|W|, E_k + E_s, E_0), W the external work
+// plus the work of the initial pore pressure. The budget E_0 + sum |delta W| of balance_error
+// grows with every period of the shaking: already after 5 periods it is more than twice the
+// level, so balance_error understates the error by as much.
+TEST(Embankment, ShakingEnergyBalanceClosesWithinOnePercentOfItsLevel) {
+  const Scene scene = coarse("input/embankment.json", 1.0);
+  const std::string dir = test::temp_dir("embankment_energy");
+  const RunResult r = test::run_quiet(scene, dir);
+  ASSERT_EQ(r.status, "completed") << r.message;
+  const json e = test::read_json(dir + "/summary.json")["energy"];
+  const double level = e["level"].get<double>(), budget = e["budget"].get<double>();
+  std::printf(
+      "embankment, 1 s of shaking: residual %.4g J/m, level %.6g J/m (error %.3e), budget "
+      "%.6g J/m (error %.3e); work of p0 %.4g J/m, plastic dissipation %.6g J/m\n",
+      e["residual"].get<double>(), level, e["balance_error_level"].get<double>(), budget,
+      e["balance_error"].get<double>(), e["initial_pore_pressure_work"].get<double>(),
+      e["plastic_dissipation"].get<double>());
+  EXPECT_GT(e["plastic_dissipation"].get<double>(), 0.1 * level);  // the shaking yields the soil
+  EXPECT_GT(budget, 2.0 * level);
+  EXPECT_LT(e["balance_error_level"].get<double>(), 0.01);
+}

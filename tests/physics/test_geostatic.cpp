@@ -188,3 +188,37 @@ TEST(Geostatic, LevelLayerStaysStillInTheDynamicContinuation) {
   EXPECT_LT(largest, 1e-3);
   EXPECT_LT(largest_excess, 1e-3 * kRhoW * kG * 10.0);
 }
+
+// The energy balance of a geostatic-then-dynamic run (summary.json energy): the level layer
+// loaded on top after the stage consolidates and compacts under the hydrostatic p0, whose
+// internal force p0 V grad N (in both momentum equations) then does work that is neither
+// stored ((p - p0)^2 V / 2Q) nor external: initial_pore_pressure_work. With it the balance
+// closes to far below 1% of the run's energy level max(|W|, E_k + E_s, E_0); without it the
+// residual is a large part of that level.
+TEST(Geostatic, EnergyBalanceOfALoadedLayerCountsTheWorkOfTheInitialPorePressure) {
+  json j = level_layer();
+  j["water"]["permeability"] = 1e-2;  // c_v ~ 7 m^2/s: it consolidates within the run
+  j["loads"] = {{{"boundary", "top"},
+                 {"traction", {0, -5e4}},
+                 {"time_function", {{"type", "half_cosine"}, {"duration", 0.2}}}}};
+  j["time"]["end"] = 1.0;
+  const Scene scene = test::scene_from(j, "level_loaded");
+  const std::string dir = test::temp_dir("loaded");
+  const RunResult r = test::run_quiet(scene, dir);
+  ASSERT_EQ(r.status, "completed") << r.message;
+  const json e = test::read_json(dir + "/summary.json")["energy"];
+  const double level = e["level"].get<double>(), residual = e["residual"].get<double>();
+  const double p0_work = e["initial_pore_pressure_work"].get<double>();
+  const double W = e["external_work"].get<double>() + p0_work;
+  const double Ek_Es = e["kinetic"].get<double>() + e["stored"].get<double>();
+  std::printf(
+      "loaded layer: external work %.6g J/m, work of p0 %.6g J/m, residual %.3g J/m; level "
+      "%.6g J/m: error %.3e (%.3e without the p0 work), against the budget %.3e\n",
+      e["external_work"].get<double>(), p0_work, residual, level, std::abs(residual) / level,
+      std::abs(residual + p0_work) / level, e["balance_error"].get<double>());
+  EXPECT_DOUBLE_EQ(level, std::max({std::abs(W), Ek_Es, e["initial"].get<double>()}));
+  EXPECT_DOUBLE_EQ(e["balance_error_level"].get<double>(), std::abs(residual) / level);
+  EXPECT_LT(p0_work, 0.0);  // the layer compacts: p0 resists
+  EXPECT_LT(std::abs(residual), 0.01 * level);
+  EXPECT_GT(std::abs(residual + p0_work), 0.1 * level);
+}
