@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 
+#include "core/peak_memory.hpp"
 #include "io/vtu_writer.hpp"
 #include "physics/dynamic_regime.hpp"
 #include "physics/mixture.hpp"
@@ -452,6 +453,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   summary["nodes"] = m.nodes.count;
   summary["threads"] = omp_get_max_threads();
   summary["wall_seconds"] = omp_get_wtime() - wall_start;
+  summary["peak_memory_bytes"] = peak_resident_bytes();
   summary["loop_seconds"] = loop_seconds;
   const double point_steps_done = static_cast<double>(point_steps);
   summary["point_steps_per_second"] = loop_seconds > 0 ? point_steps_done / loop_seconds : 0.0;
