@@ -90,6 +90,16 @@ double base_acceleration_at(const Model& m, double t) {
   return m.base_acceleration->amplitude * m.base_acceleration->time_function(t);
 }
 
+std::array<double, 2> point_velocity(const Model& m, std::size_t p) {
+  const ShapeTable& s = m.shape;
+  std::array<double, 2> v{0.0, 0.0};
+  for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
+    v[0] += s.N[e] * m.nodes.vx[s.node[e]];
+    v[1] += s.N[e] * m.nodes.vy[s.node[e]];
+  }
+  return v;
+}
+
 Model build_model(const Scene& scene, const Discretisation& mesh) {
   Model m;
   const std::size_t nn = mesh.node_x.size(), np = mesh.point_x.size();

@@ -100,4 +100,7 @@ Model build_model(const Scene& scene, const Discretisation& mesh);
 // Horizontal base acceleration at time t [m/s^2].
 double base_acceleration_at(const Model& m, double t);
 
+// Velocity of material point p, sum_a N_a v_a over its shape table entries [m/s].
+std::array<double, 2> point_velocity(const Model& m, std::size_t p);
+
 }  // namespace otm

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -22,6 +21,7 @@
 #include "solver/energy.hpp"
 #include "solver/explicit_step.hpp"
 #include "solver/geostatic.hpp"
+#include "solver/probes.hpp"
 
 namespace otm {
 
@@ -44,120 +44,6 @@ class Unstable : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-// ---- probes ------------------------------------------------------------------------------
-
-struct Probe {
-  std::string name, field;
-  enum class Where { point, node, boundary } where = Where::point;
-  std::size_t index = 0;   // point or node
-  std::vector<int> nodes;  // boundary nodes for reactions
-};
-
-std::size_t nearest(const Array& x, const Array& y, double px, double py) {
-  std::size_t best = 0;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double d = (x[i] - px) * (x[i] - px) + (y[i] - py) * (y[i] - py);
-    if (d < best_d) best_d = d, best = i;
-  }
-  return best;
-}
-
-bool is_vector(const std::string& field) {
-  return field == "displacement" || field == "velocity" || field == "u" || field == "w" ||
-         field == "reaction";
-}
-
-std::vector<Probe> resolve_probes(const Scene& scene, const Model& m, const Discretisation& mesh) {
-  std::vector<Probe> probes;
-  for (const ProbeSpec& spec : scene.output.probes) {
-    Probe p;
-    p.name = spec.name;
-    p.field = spec.field;
-    if (spec.field == "reaction") {
-      p.where = Probe::Where::boundary;
-      p.nodes = mesh.boundaries.at(spec.boundary).nodes;
-    } else if (spec.field == "u" || spec.field == "w") {
-      p.where = Probe::Where::node;
-      p.index = nearest(m.nodes.x0, m.nodes.y0, spec.point[0], spec.point[1]);
-    } else {
-      p.index = nearest(m.points.x0, m.points.y0, spec.point[0], spec.point[1]);
-    }
-    probes.push_back(std::move(p));
-  }
-  return probes;
-}
-
-std::vector<std::string> probe_columns(const std::vector<Probe>& probes) {
-  std::vector<std::string> columns;
-  for (const Probe& p : probes) {
-    if (p.field == "effective_stress") {
-      for (const char* c : {"_xx", "_yy", "_zz", "_xy"}) columns.push_back(p.name + c);
-    } else if (is_vector(p.field)) {
-      columns.push_back(p.name + "_x");
-      columns.push_back(p.name + "_y");
-    } else {
-      columns.push_back(p.name);
-    }
-  }
-  return columns;
-}
-
-std::array<double, 2> point_velocity(const Model& m, std::size_t p) {
-  const ShapeTable& s = m.shape;
-  std::array<double, 2> v{0.0, 0.0};
-  for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
-    v[0] += s.N[e] * m.nodes.vx[s.node[e]];
-    v[1] += s.N[e] * m.nodes.vy[s.node[e]];
-  }
-  return v;
-}
-
-void probe_values(const std::vector<Probe>& probes, const Model& m, std::vector<double>& out) {
-  out.clear();
-  const Points& pt = m.points;
-  const Nodes& n = m.nodes;
-  for (const Probe& p : probes) {
-    const std::size_t i = p.index;
-    if (p.field == "pore_pressure") {
-      out.push_back(pt.pore_pressure[i]);
-    } else if (p.field == "excess_pore_pressure") {
-      out.push_back(pt.pore_pressure[i] - pt.pore_pressure0[i]);
-    } else if (p.field == "displacement") {
-      out.push_back(pt.x[i] - pt.x0[i]);
-      out.push_back(pt.y[i] - pt.y0[i]);
-    } else if (p.field == "velocity") {
-      const auto v = point_velocity(m, i);
-      out.push_back(v[0]);
-      out.push_back(v[1]);
-    } else if (p.field == "effective_stress") {
-      for (double s : {pt.sxx[i], pt.syy[i], pt.szz[i], pt.sxy[i]}) out.push_back(s);
-    } else if (p.field == "J") {
-      out.push_back(pt.J[i]);
-    } else if (p.field == "porosity") {
-      out.push_back(pt.porosity[i]);
-    } else if (p.field == "plastic_strain") {
-      out.push_back(pt.plastic_strain[i]);
-    } else if (p.field == "u") {
-      out.push_back(n.ux[i]);
-      out.push_back(n.uy[i]);
-    } else if (p.field == "w") {
-      out.push_back(n.wx[i]);
-      out.push_back(n.wy[i]);
-    } else if (p.field == "base_acceleration") {
-      out.push_back(base_acceleration_at(m, m.time));
-    } else if (p.field == "reaction") {
-      double rx = 0.0, ry = 0.0;
-      for (int a : p.nodes) {
-        rx += n.reaction[kUx][a];
-        ry += n.reaction[kUy][a];
-      }
-      out.push_back(rx);
-      out.push_back(ry);
-    }
-  }
-}
 
 // ---- VTU frames --------------------------------------------------------------------------
 
@@ -297,8 +183,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   std::filesystem::create_directories(result.output_dir);
   const std::string dir = result.output_dir;
 
-  const std::vector<Probe> probes = resolve_probes(scene, m, mesh);
-  CsvTable probe_table(dir + "/probes.csv", probe_columns(probes));
+  const Probes probes(scene, m, mesh);
+  CsvTable probe_table(dir + "/probes.csv", probes.columns());
   std::unique_ptr<Frames> frames;
   if (scene.output.vtu) frames = std::make_unique<Frames>(dir, mesh, m.points.count, m.nodes.count);
 
@@ -315,7 +201,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     return scene.time.dt ? *scene.time.dt : scene.time.cfl * critical.last();
   };
   auto write_probes = [&]() {
-    probe_values(probes, m, values);
+    probes.sample(m, values);
     probe_table.row(m.time, values);
   };
 
