@@ -406,6 +406,153 @@ int lme_shape_functions(double x, double y, const double* nx, const double* ny, 
   return s.outcome == Outcome::converged ? s.iterations : -1;
 }
 
+namespace {
+
+// Beyond kHullTolerance h from the hull's boundary the 2D Newton converges; should it fail up
+// to this distance, the face limit is used (its error is of the order of the distance).
+constexpr double kNearFaceTolerance = 1e-6;
+
+// Counter-clockwise convex hull (Andrew's monotone chain, collinear nodes dropped) of the
+// nodes, as node indices.
+std::vector<int> convex_hull(const double* nx, const double* ny, int count) {
+  std::vector<int> order(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return nx[a] < nx[b] || (nx[a] == nx[b] && ny[a] < ny[b]); });
+  auto cross = [&](int o, int a, int b) {
+    return (nx[a] - nx[o]) * (ny[b] - ny[o]) - (ny[a] - ny[o]) * (nx[b] - nx[o]);
+  };
+  std::vector<int> hull(2 * order.size());
+  std::size_t k = 0;
+  for (const int i : order) {  // lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], i) <= 0.0) --k;
+    hull[k++] = i;
+  }
+  const std::size_t lower = k + 1;
+  for (auto it = order.rbegin() + 1; it != order.rend(); ++it) {  // upper chain
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], *it) <= 0.0) --k;
+    hull[k++] = *it;
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  return hull;
+}
+
+// 1D LME of the nodes on the line through (x, y) along the unit tangent (tx, ty): s_a =
+// (x - x_a) . t, p_a ~ exp(-beta s_a^2 + lambda s_a), lambda by safeguarded Newton on log Z.
+bool face_values(double x, double y, double tx, double ty, const double* nx, const double* ny,
+                 const std::vector<int>& face, const LmeSettings& settings, double* N) {
+  const std::size_t n = face.size();
+  std::vector<double> s(n), w(n);
+  double reach = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    s[k] = (x - nx[face[k]]) * tx + (y - ny[face[k]]) * ty;
+    reach = std::max(reach, std::abs(s[k]));
+  }
+  const double beta = settings.beta(), tolerance = settings.newton_tolerance * settings.spacing;
+  struct LineMoments {
+    double r, j, log_z;
+  };
+  auto moments = [&](double lambda) {
+    double f_max = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < n; ++k) {
+      w[k] = lambda * s[k] - beta * s[k] * s[k];
+      f_max = std::max(f_max, w[k]);
+    }
+    double z = 0.0, sum = 0.0, sum2 = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      w[k] = std::exp(w[k] - f_max);
+      z += w[k];
+      sum += w[k] * s[k];
+      sum2 += w[k] * s[k] * s[k];
+    }
+    const double r = sum / z;
+    return LineMoments{r, sum2 / z - r * r, f_max + std::log(z)};
+  };
+  double lambda = 0.0;
+  LineMoments m = moments(lambda);
+  for (int iteration = 0; std::abs(m.r) >= tolerance; ++iteration) {
+    if (iteration >= settings.max_iterations || !(m.j > 0.0)) return false;
+    const double step = -m.r / m.j;
+    double t = std::min(1.0, kMaxExponentStep / (std::abs(step) * reach));
+    for (int halving = 0;; ++halving) {
+      const LineMoments trial = moments(lambda + t * step);
+      if (std::abs(trial.r) < std::abs(m.r) || trial.log_z < m.log_z) {
+        m = trial;
+        break;
+      }
+      if (halving == kMaxHalvings) return false;
+      t *= 0.5;
+    }
+    lambda += t * step;
+  }
+  double z = 0.0;
+  for (std::size_t k = 0; k < n; ++k) z += w[k];
+  for (std::size_t k = 0; k < n; ++k) N[face[k]] = w[k] / z;
+  return true;
+}
+
+}  // namespace
+
+bool lme_values_in_closed_hull(double x, double y, const double* nx, const double* ny, int count,
+                               const LmeSettings& settings, double lambda[2], double* N) {
+  if (count <= 0) return false;
+  const double h = settings.spacing;
+  std::fill(N, N + count, 0.0);
+  if (count == 1) {
+    if (std::hypot(x - nx[0], y - ny[0]) > kHullTolerance * h) return false;
+    N[0] = 1.0;
+    return true;
+  }
+  // The hull edge nearest to (x, y): signed distance, positive inside.
+  const std::vector<int> hull = convex_hull(nx, ny, count);
+  auto signed_distance = [&](std::size_t k) {
+    const int a = hull[k], b = hull[(k + 1) % hull.size()];
+    const double ex = nx[b] - nx[a], ey = ny[b] - ny[a];
+    return (ex * (y - ny[a]) - ey * (x - nx[a])) / std::hypot(ex, ey);
+  };
+  std::size_t edge = 0;
+  if (hull.size() < 3) {  // all nodes on one line: (x, y) must lie on it
+    if (hull.size() < 2 || std::abs(signed_distance(0)) > kHullTolerance * h) return false;
+  } else {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < hull.size(); ++k) {
+      const double distance = signed_distance(k);
+      if (distance < nearest) nearest = distance, edge = k;
+    }
+    if (nearest < -kHullTolerance * h) return false;  // outside
+    if (nearest > kHullTolerance * h) {
+      std::vector<double> dNdx(static_cast<std::size_t>(count)), dNdy(dNdx.size());
+      double trial[2] = {lambda[0], lambda[1]};
+      if (lme_shape_functions(x, y, nx, ny, count, settings, trial, N, dNdx.data(), dNdy.data()) >=
+          0) {
+        lambda[0] = trial[0];
+        lambda[1] = trial[1];
+        return true;
+      }
+      std::fill(N, N + count, 0.0);
+      if (nearest > kNearFaceTolerance * h) return false;
+    }
+  }
+  // On the face: a hull vertex, or the edge's line.
+  const int a = hull[edge], b = hull[(edge + 1) % hull.size()];
+  for (const int v : {a, b}) {
+    if (std::hypot(x - nx[v], y - ny[v]) <= kHullTolerance * h) {
+      N[v] = 1.0;
+      return true;
+    }
+  }
+  const double length = std::hypot(nx[b] - nx[a], ny[b] - ny[a]);
+  const double tx = (nx[b] - nx[a]) / length, ty = (ny[b] - ny[a]) / length;
+  const double along = (x - nx[a]) * tx + (y - ny[a]) * ty;
+  if (along <= 0.0 || along >= length) return false;  // beyond the edge's ends: outside
+  std::vector<int> face;
+  for (int i = 0; i < count; ++i) {
+    const double off_line = std::abs(tx * (ny[i] - ny[a]) - ty * (nx[i] - nx[a]));
+    if (off_line <= kHullTolerance * h) face.push_back(i);
+  }
+  return face_values(x, y, tx, ty, nx, ny, face, settings, N);
+}
+
 void compute_shape_table(Points& points, const Nodes& nodes, NeighbourSearch& search,
                          const LmeSettings& settings, ShapeTable& table) {
   if (!(settings.gamma > 0.0) || !(settings.spacing > 0.0) || !(settings.tolerance > 0.0) ||

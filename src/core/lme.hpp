@@ -41,6 +41,19 @@ int lme_shape_functions(double x, double y, const double* nx, const double* ny, 
                         const LmeSettings& settings, double lambda[2], double* N, double* dNdx,
                         double* dNdy);
 
+// Values alone (no gradients) at any point of the CLOSED convex hull of the nodes, its boundary
+// included (where lme_shape_functions fails: lambda runs off to infinity). Strictly inside,
+// the functions of lme_shape_functions. On the boundary (within kHullTolerance h of a hull
+// edge) the limit of the max-ent functions (Arroyo & Ortiz 2006, weak Kronecker-delta
+// property): the nodes off the boundary face vanish and the face's own nodes carry the LME
+// functions of the face alone, with the same beta: on an edge, the 1D LME of the nodes on the
+// edge's line; at a hull vertex, 1 at that node. For probes, which may lie on the boundary.
+// lambda: warm start of the interior case, updated. Returns false outside the hull (or if
+// Newton fails).
+inline constexpr double kHullTolerance = 1e-9;
+bool lme_values_in_closed_hull(double x, double y, const double* nx, const double* ny, int count,
+                               const LmeSettings& settings, double lambda[2], double* N);
+
 // Phase 5 of the explicit algorithm ("reconnect"): neighbours of every point within the
 // support radius and their LME functions at the current positions, into `table` (CSR and
 // transpose). Warm-starts from points.lambda_x/y and stores the new multipliers there.

@@ -591,3 +591,131 @@ TEST(LmeShapeTable, FailureNamesTheLowestFailingPoint) {
 }
 
 }  // namespace
+
+namespace {
+
+std::vector<double> closed_hull_values(const NodeSet& nodes, double x, double y,
+                                       const LmeSettings& settings, bool* ok = nullptr) {
+  std::vector<double> N(nodes.x.size(), -1.0);
+  double lambda[2] = {0.0, 0.0};
+  const bool converged = otm::lme_values_in_closed_hull(x, y, nodes.x.data(), nodes.y.data(),
+                                                        nodes.size(), settings, lambda, N.data());
+  if (ok) *ok = converged;
+  return N;
+}
+
+// Independent 1D reference: LME of nodes at positions s on a line at the point 0, the
+// multiplier by bisection on the monotone first moment r(lambda) = sum p s.
+std::vector<double> lme_1d_by_bisection(const std::vector<double>& s, double beta) {
+  auto weights = [&](double lambda) {
+    std::vector<double> p(s.size());
+    double z = 0.0;
+    for (std::size_t k = 0; k < s.size(); ++k)
+      z += p[k] = std::exp(-beta * s[k] * s[k] + lambda * s[k]);
+    for (double& v : p) v /= z;
+    return p;
+  };
+  auto moment = [&](double lambda) {
+    const std::vector<double> p = weights(lambda);
+    double r = 0.0;
+    for (std::size_t k = 0; k < s.size(); ++k) r += p[k] * s[k];
+    return r;
+  };
+  double lo = -50.0, hi = 50.0;  // r increases with lambda
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (moment(mid) < 0.0 ? lo : hi) = mid;
+  }
+  return weights(0.5 * (lo + hi));
+}
+
+}  // namespace
+
+// lme_values_in_closed_hull: strictly inside, the values of lme_shape_functions; on a hull
+// edge, the 1D LME of the edge's nodes (an independent bisection here), which is also the limit
+// of the 2D functions as the point approaches the edge (error ~ the distance); at a hull
+// vertex, the Kronecker delta; outside, failure.
+TEST(LmeValuesInClosedHull, InteriorEdgeVertexAndOutside) {
+  const NodeSet all = grid(11, 11, 1.0);
+  for (const double gamma : kGammas) {
+    SCOPED_TRACE("gamma = " + std::to_string(gamma));
+    const LmeSettings settings = settings_for(gamma);
+    const double radius = settings.support_radius();
+    // Interior: identical to the 2D functions.
+    const NodeSet inner = within(all, 4.3, 5.7, radius);
+    const Shape reference = solve(inner, 4.3, 5.7, settings);
+    ASSERT_GE(reference.iterations, 0);
+    bool ok = false;
+    const std::vector<double> interior = closed_hull_values(inner, 4.3, 5.7, settings, &ok);
+    ASSERT_TRUE(ok);
+    for (int a = 0; a < inner.size(); ++a) EXPECT_EQ(interior[a], reference.N[a]);
+
+    // On the edge y = 0 at x = 4.3 (within the support radius of the point).
+    const NodeSet near = within(all, 4.3, 0.0, radius);
+    const std::vector<double> edge = closed_hull_values(near, 4.3, 0.0, settings, &ok);
+    ASSERT_TRUE(ok);
+    std::vector<double> s;
+    for (int a = 0; a < near.size(); ++a)
+      if (near.y[a] == 0.0) s.push_back(4.3 - near.x[a]);
+    const std::vector<double> line = lme_1d_by_bisection(s, settings.beta());
+    double sum = 0.0, first = 0.0, worst_1d = 0.0;
+    std::size_t k = 0;
+    for (int a = 0; a < near.size(); ++a) {
+      sum += edge[a];
+      first += edge[a] * near.x[a];
+      if (near.y[a] == 0.0) {
+        worst_1d = std::max(worst_1d, std::abs(edge[a] - line[k++]));
+      } else {
+        EXPECT_EQ(edge[a], 0.0);  // off the face
+      }
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-14);
+    EXPECT_NEAR(first, 4.3, 1e-12);
+    EXPECT_LE(worst_1d, 1e-12);
+    // The 2D functions approach the face values linearly in the distance to the edge.
+    std::vector<double> gaps;
+    for (const double d : {1e-2, 1e-3, 1e-4}) {
+      const Shape approach = solve(near, 4.3, d, settings);
+      ASSERT_GE(approach.iterations, 0);
+      double gap = 0.0;
+      for (int a = 0; a < near.size(); ++a) gap = std::max(gap, std::abs(approach.N[a] - edge[a]));
+      gaps.push_back(gap);
+      EXPECT_LE(gap, 3.0 * d);
+    }
+    EXPECT_NEAR(gaps[1] / gaps[2], 10.0, 1.0);
+    std::printf(
+        "[lme] closed hull gamma=%.1f: edge vs 1D bisection %.1e; 2D at d = 1e-2, 1e-3, "
+        "1e-4 from the edge: %.2e %.2e %.2e\n",
+        gamma, worst_1d, gaps[0], gaps[1], gaps[2]);
+
+    // Next to the edge (2D Newton, or the face values where it fails) and within the
+    // tolerance of it, just inside or outside (the face values): within ~d of the face values.
+    for (const double d : {1e-6, 1e-8, 1e-9, 1e-11, -1e-11}) {
+      const std::vector<double> close = closed_hull_values(near, 4.3, d, settings, &ok);
+      ASSERT_TRUE(ok) << d;
+      for (int a = 0; a < near.size(); ++a)
+        EXPECT_NEAR(close[a], edge[a], 3.0 * std::abs(d) + 1e-12) << d;
+    }
+    // At the corner node: the Kronecker delta.
+    const NodeSet corner = within(all, 0.0, 0.0, radius);
+    const std::vector<double> at_corner = closed_hull_values(corner, 0.0, 0.0, settings, &ok);
+    ASSERT_TRUE(ok);
+    for (int a = 0; a < corner.size(); ++a)
+      EXPECT_EQ(at_corner[a], corner.x[a] == 0.0 && corner.y[a] == 0.0 ? 1.0 : 0.0);
+    // Outside, beyond the tolerance: failure.
+    for (const auto& [x, y] : {std::make_pair(4.3, -1e-6), std::make_pair(-0.5, 5.0),
+                               std::make_pair(-1e-3, -1e-3), std::make_pair(12.0, 12.0)}) {
+      closed_hull_values(within(all, x, y, radius), x, y, settings, &ok);
+      EXPECT_FALSE(ok) << x << ", " << y;
+    }
+  }
+  // Collinear nodes: the 1D functions on their line, failure off it.
+  const NodeSet line = {{0.0, 1.0, 2.0, 3.0}, {0.0, 0.0, 0.0, 0.0}};
+  bool ok = false;
+  const std::vector<double> on_line = closed_hull_values(line, 1.5, 0.0, settings_for(1.8), &ok);
+  ASSERT_TRUE(ok);
+  const std::vector<double> reference = lme_1d_by_bisection({1.5, 0.5, -0.5, -1.5}, 1.8);
+  for (int a = 0; a < 4; ++a) EXPECT_NEAR(on_line[a], reference[a], 1e-12);
+  closed_hull_values(line, 1.5, 0.1, settings_for(1.8), &ok);
+  EXPECT_FALSE(ok);
+}
