@@ -1016,6 +1016,7 @@ ProbeSpec parse_probe(const json& j, const Loc& loc, const Body& body) {
   const bool global = p.field == "base_acceleration";  // a(t) itself: no point, no boundary
   std::vector<std::string> keys = {"name", "field"};
   if (!global) keys.push_back(reaction ? "boundary" : "point");
+  if (!global && !reaction) keys.push_back("sample");
   Obj o(j, loc, keys,
         global     ? "for field \"base_acceleration\""
         : reaction ? "for field \"reaction\""
@@ -1036,6 +1037,9 @@ ProbeSpec parse_probe(const json& j, const Loc& loc, const Body& body) {
                          "is outside the body; allowed a point inside or on the "
                          "boundary of " +
                              body.description);
+    using S = ProbeSpec::Sample;
+    static const EnumTable<S> kSample = {{"nearest", S::nearest}, {"interpolate", S::interpolate}};
+    p.sample = o.enumeration_or("sample", kSample, p.sample);
   }
   o.finish();
   return p;

@@ -138,10 +138,14 @@ struct GeostaticSpec {
 };
 
 struct ProbeSpec {
+  // How a probe at a point reads the model: at the nearest material point or node, or
+  // interpolated at its position (solver/probes.hpp).
+  enum class Sample { nearest, interpolate };
   std::string name;
   std::string field;                  // see input/README.md for the list
   std::array<double, 2> point{0, 0};  // for point fields [m], initial configuration
   std::string boundary;               // for field "reaction"
+  Sample sample = Sample::nearest;    // for point fields
 };
 
 struct OutputSpec {

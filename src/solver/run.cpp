@@ -183,7 +183,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   std::filesystem::create_directories(result.output_dir);
   const std::string dir = result.output_dir;
 
-  const Probes probes(scene, m, mesh);
+  Probes probes(scene, m, mesh);
   CsvTable probe_table(dir + "/probes.csv", probes.columns());
   std::unique_ptr<Frames> frames;
   if (scene.output.vtu) frames = std::make_unique<Frames>(dir, mesh, m.points.count, m.nodes.count);
@@ -375,6 +375,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                                 {"max_velocity", geostatic->max_velocity},
                                 {"dt", geostatic->dt}};
   }
+  summary["probes"] = probes.summary(m);
   std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
   return result;
 }

@@ -201,7 +201,20 @@ TEST(Determinism, OneAndTwoThreadsAndBothSearchesGiveIdenticalProbes) {
          {{{"name", "p"}, {"field", "pore_pressure"}, {"point", {1.0, 0.5}}},
           {{"name", "top"}, {"field", "u"}, {"point", {2.0, 1.0}}},
           {{"name", "s"}, {"field", "effective_stress"}, {"point", {0.5, 0.2}}},
-          {{"name", "base"}, {"field", "reaction"}, {"boundary", "bottom"}}}}}}};
+          {{"name", "base"}, {"field", "reaction"}, {"boundary", "bottom"}},
+          // interpolated: the fit over the points, the LME at the position (on the top edge)
+          {{"name", "p_i"},
+           {"field", "pore_pressure"},
+           {"point", {1.0, 0.5}},
+           {"sample", "interpolate"}},
+          {{"name", "s_i"},
+           {"field", "effective_stress"},
+           {"point", {0.5, 0.2}},
+           {"sample", "interpolate"}},
+          {{"name", "v_i"},
+           {"field", "velocity"},
+           {"point", {1.3, 1.0}},
+           {"sample", "interpolate"}}}}}}};
   const Scene scene = test::scene_from(j, "threads");
   const std::string one = test::temp_dir("threads1"), two = test::temp_dir("threads2");
   ASSERT_EQ(test::run_quiet(scene, one, {}, 1).exit_code, 0);

@@ -573,6 +573,21 @@ TEST(SceneErrors, UnknownBoundaryNames) {
   expect_error_at(j, "loads.0.boundary", "allowed \"edge_0\", \"edge_1\", \"edge_2\", \"edge_3\"");
 }
 
+TEST(SceneParse, ProbeSampling) {
+  json j = base();
+  EXPECT_EQ(parse(j).output.probes[0].sample, otm::ProbeSpec::Sample::nearest);  // default
+  j["output"]["probes"][0]["sample"] = "interpolate";
+  EXPECT_EQ(parse(j).output.probes[0].sample, otm::ProbeSpec::Sample::interpolate);
+  j["output"]["probes"][0]["sample"] = "nearest";
+  EXPECT_EQ(parse(j).output.probes[0].sample, otm::ProbeSpec::Sample::nearest);
+  j["output"]["probes"][0]["sample"] = "linear";
+  expect_error_at(j, "output.probes.0.sample", "allowed \"nearest\", \"interpolate\"");
+  j = base();
+  j["output"]["probes"][1]["sample"] = "interpolate";  // a reaction is summed, not sampled
+  expect_error_at(j, "output.probes.1.sample",
+                  "unknown key; allowed keys for field \"reaction\": name, field, boundary");
+}
+
 TEST(SceneErrors, BadProbes) {
   json j = base();
   j["output"]["probes"][0]["point"] = {0.5, 2.001};
