@@ -1,5 +1,6 @@
 // OTM kinematics (reference validation.md §6.2): rigid translation and rotation, affine maps,
-// mass conservation through the lumping, and objectivity of a prestressed body.
+// mass conservation through the lumping, objectivity of a prestressed body, and the net force
+// and momentum balance of a pre-strained free body.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -134,22 +135,74 @@ TEST(Kinematics, PrestressedBodyRotatesObjectively) {
   }
 }
 
-TEST(Kinematics, FreeBodyInUniformMotionKeepsMomentumAndShape) {
+// A free body, pre-strained by a non-affine map (about 1% strain) and launched at a uniform
+// velocity: it vibrates (velocities off the launch velocity by several m/s), and by the
+// partition of unity (sum_a grad N_a = 0) the net internal force vanishes at every step. The
+// mixture momentum P = sum_a (m_a v_a + m_w,a wdot_a) then changes only by what the relumped
+// masses carry: the Newmark corrector gives sum m^{k+1} (v^{k+1} - v_pred) = dt/2 sum f = 0 and
+// the predictor sum m^k (v_pred - v^k) = dt/2 sum f^k = 0, so
+// P^{k+1} - P^k = sum_a (m_a^{k+1} - m_a^k) v_pred,a (and the same for the water masses),
+// which is zero for a uniform velocity only. Both identities are checked at every step.
+TEST(Kinematics, PrestrainedFreeBodyVibratesWithZeroNetForceAndBalancedMomentum) {
   Model m = block();
-  for (std::size_t a = 0; a < m.nodes.count; ++a) {
-    m.nodes.vx[a] = 2.0;
-    m.nodes.vy[a] = -1.0;
+  Nodes& n = m.nodes;
+  for (std::size_t a = 0; a < n.count; ++a) {
+    const double x = n.x[a], y = n.y[a];
+    n.ux[a] = n.dux[a] = 0.01 * x + 0.004 * std::sin(3.0 * y) * x;
+    n.uy[a] = n.duy[a] = -0.008 * y + 0.003 * std::cos(2.0 * x);
+    n.dwx[a] = n.dwy[a] = 0.0;
+  }
+  move(m.nodes, m.points, m.shape);
+  deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w);
+  update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
+                       m.grain_bulk_modulus);
+  initialise(m);  // the shape table, masses and stress of the pre-strained configuration
+  for (std::size_t a = 0; a < n.count; ++a) {
+    n.vx[a] = 2.0;
+    n.vy[a] = -1.0;
   }
   const double dt = 0.5 * CriticalTimeStep().estimate(m, 30);
   ASSERT_TRUE(accelerations(m, 0.0, dt));
-  auto momentum = [&](const Array& v) {
-    return ordered_sum(m.nodes.count,
-                       [&](std::size_t a) { return m.nodes.mass_mixture[a] * v[a]; });
+  auto momentum = [&](const Array& v, const Array& wdot) {
+    return ordered_sum(n.count, [&](std::size_t a) {
+      return n.mass_mixture[a] * v[a] + n.mass_water[a] * wdot[a];
+    });
   };
-  const double px = momentum(m.nodes.vx), py = momentum(m.nodes.vy);
+  const double P0[2] = {momentum(n.vx, n.wvx), momentum(n.vy, n.wvy)};
+  double worst_force = 0.0, worst_balance = 0.0, drift = 0.0, vibration = 0.0;
   PhaseSeconds seconds{};
-  for (int i = 0; i < 200; ++i) ASSERT_TRUE(explicit_step(m, dt, seconds));
-  EXPECT_NEAR(momentum(m.nodes.vx), px, 1e-10 * std::abs(px));
-  EXPECT_NEAR(momentum(m.nodes.vy), py, 1e-10 * std::abs(py));
-  EXPECT_LE(max_abs_diff(m.points.J, 1.0), 1e-12);
+  for (int step = 0; step < 200; ++step) {
+    const Array mass = n.mass_mixture, water = n.mass_water;
+    const double before[2] = {momentum(n.vx, n.wvx), momentum(n.vy, n.wvy)};
+    ASSERT_TRUE(explicit_step(m, dt, seconds));
+    for (int dir = 0; dir < 2; ++dir) {
+      const Array& v = dir == 0 ? n.vx : n.vy;
+      const Array& a_u = dir == 0 ? n.ax : n.ay;
+      const Array& wdot = dir == 0 ? n.wvx : n.wvy;
+      const Array& a_w = dir == 0 ? n.wax : n.way;
+      const double net = ordered_sum(n.count, [&](std::size_t a) { return n.force[dir][a]; });
+      const double total =
+          ordered_sum(n.count, [&](std::size_t a) { return std::abs(n.force[dir][a]); });
+      worst_force = std::max(worst_force, std::abs(net) / total);
+      // What the relumped masses carry, at the predicted velocities of the step.
+      const double carried = ordered_sum(n.count, [&](std::size_t a) {
+        return (n.mass_mixture[a] - mass[a]) * (v[a] - 0.5 * dt * a_u[a]) +
+               (n.mass_water[a] - water[a]) * (wdot[a] - 0.5 * dt * a_w[a]);
+      });
+      const double after = momentum(v, wdot);
+      worst_balance =
+          std::max(worst_balance, std::abs(after - before[dir] - carried) / std::abs(P0[dir]));
+      drift = std::max(drift, std::abs(after - P0[dir]) / std::abs(P0[dir]));
+    }
+    for (std::size_t a = 0; a < n.count; ++a)
+      vibration = std::max(vibration, std::hypot(n.vx[a] - 2.0, n.vy[a] + 1.0));
+  }
+  std::printf(
+      "pre-strained free body, 200 steps: largest |v - v0| %.3g m/s; net force / sum |f| %.2e; "
+      "|delta P - carried| / |P| %.2e; momentum drift %.2e (carried by the relumped masses)\n",
+      vibration, worst_force, worst_balance, drift);
+  EXPECT_GT(vibration, 1.0);  // it does vibrate
+  EXPECT_LE(worst_force, 1e-12);
+  EXPECT_LE(worst_balance, 1e-10);
+  EXPECT_GT(drift, 100.0 * worst_balance);  // the masses do carry momentum: the check can see it
 }
