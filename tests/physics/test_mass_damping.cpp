@@ -98,15 +98,40 @@ TEST(MassDamping, FreeVibrationDecaysAtHalfTheDampingRate) {
   EXPECT_LT(e["balance_error"].get<double>(), 0.01);
 }
 
-TEST(MassDamping, ZeroLeavesResultsByteIdentical) {
+// solver.mass_damping = 0 (the default) skips the damping and leaves results bit for bit as
+// without the key; a comparison of the two alone runs one code path twice. The reference here
+// is the damped path itself: at small alpha the run departs from the undamped one linearly in
+// alpha (the modes decay as e^(-alpha t / 2)): ten times the damping, ten times the departure,
+// both far above round-off and below alpha t of the velocity scale.
+TEST(MassDamping, SmallDampingDepartsLinearlyFromTheUndampedRun) {
   json j = damped_column();
   j["time"] = {{"end", 0.05}, {"cfl", 0.8}};
   const std::string plain = test::temp_dir("plain"), zero = test::temp_dir("zero");
   ASSERT_EQ(test::run_quiet(test::scene_from(j, "plain"), plain).status, "completed");
+  const History undamped = read_probe(plain + "/probes.csv");
   j["solver"] = {{"mass_damping", 0.0}};
   ASSERT_EQ(test::run_quiet(test::scene_from(j, "zero"), zero).status, "completed");
-  const std::string a = test::read_text(plain + "/probes.csv"),
-                    b = test::read_text(zero + "/probes.csv");
-  ASSERT_GT(a.size(), 100u);
-  EXPECT_EQ(a, b);
+  EXPECT_EQ(test::read_text(plain + "/probes.csv"), test::read_text(zero + "/probes.csv"));
+  double scale = 0.0;
+  for (double v : undamped.v) scale = std::max(scale, std::abs(v));
+  ASSERT_GT(scale, 0.0);
+  std::vector<double> departure;
+  for (const double alpha : {1e-3, 1e-2}) {
+    j["solver"] = {{"mass_damping", alpha}};
+    const std::string dir = test::temp_dir("alpha");
+    ASSERT_EQ(test::run_quiet(test::scene_from(j, "small"), dir).status, "completed");
+    const History damped = read_probe(dir + "/probes.csv");
+    ASSERT_EQ(damped.v.size(), undamped.v.size());  // same time steps
+    double d = 0.0;
+    for (std::size_t i = 0; i < damped.v.size(); ++i)
+      d = std::max(d, std::abs(damped.v[i] - undamped.v[i]));
+    departure.push_back(d / scale);
+    EXPECT_LE(d / scale, alpha * 0.05);  // at most alpha t of the velocity scale
+  }
+  std::printf(
+      "mass damping 1e-3 and 1e-2 1/s: largest departure %.3e and %.3e of max |v|, ratio "
+      "%.4f\n",
+      departure[0], departure[1], departure[1] / departure[0]);
+  EXPECT_GT(departure[0], 1e-9);
+  EXPECT_NEAR(departure[1] / departure[0], 10.0, 0.5);
 }
