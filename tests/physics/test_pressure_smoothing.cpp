@@ -2,8 +2,8 @@
 // (input/default.json's strip load with K_w = 2.2e9 Pa and k = 1e-6 m/s, coarse) the
 // checkerboard indicator of the pore pressure (RMS of p minus its neighbourhood mean over the
 // RMS of p, validation/pore_pressure_indicators.py) falls by a clear factor with "nodal";
-// Terzaghi (reference §1) still meets its tolerances with "nodal"; "none" is byte-identical to
-// a scene without the key.
+// Terzaghi (reference §1) still meets its tolerances with "nodal"; "none", like a scene without
+// the key, is the plain point update.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,17 +81,53 @@ TEST(PressureSmoothing, NodalRemovesTheCheckerboardNearTheUndrainedLimit) {
   EXPECT_GT(nodal.settlement, 0.0);
 }
 
-TEST(PressureSmoothing, NoneIsByteIdenticalToNoKey) {
-  std::vector<std::string> with_key = undrained_strip("none"), without_key = with_key;
+// "none" and no key both run the plain point update dp = -Q(n) (delta ln J + delta div w)
+// (explicit_step.hpp, phase 4): checked against that formula at every point of every step, from
+// the step's own increments (so "none" is not merely the same as the default, it is the point
+// update); "nodal" departs from it by a clear fraction of the increments.
+TEST(PressureSmoothing, NoneAndNoKeyRunThePlainPointUpdate) {
+  struct Departure {
+    double largest = 0.0;    // max |dp - dp_point| over points and steps [Pa]
+    double increment = 0.0;  // max |dp| [Pa]
+    double pressure = 0.0;   // max |p| [Pa]
+  };
+  auto run = [](std::vector<std::string> overrides, const std::string& name) {
+    overrides[3] = "time.end=0.05";
+    const Scene scene = load_scene(test::source_path("input/default.json"), overrides);
+    Departure d;
+    std::vector<double> previous;
+    const RunResult r = test::run_quiet(scene, test::temp_dir(name), [&](const Model& m) {
+      const Points& p = m.points;
+      if (!previous.empty()) {
+        for (std::size_t i = 0; i < p.count; ++i) {
+          const double Q =
+              storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
+          const double dp = p.pore_pressure[i] - previous[i];
+          const double point = -Q * (m.delta_ln_J[i] + m.delta_div_w[i]);
+          d.largest = std::max(d.largest, std::abs(dp - point));
+          d.increment = std::max(d.increment, std::abs(dp));
+          d.pressure = std::max(d.pressure, std::abs(p.pore_pressure[i]));
+        }
+      }
+      previous = p.pore_pressure;
+    });
+    EXPECT_EQ(r.exit_code, 0) << r.message;
+    return d;
+  };
+  std::vector<std::string> without_key = undrained_strip("none");
   without_key.pop_back();
-  with_key[3] = without_key[3] = "time.end=0.05";
-  const std::string a = test::temp_dir("none_key"), b = test::temp_dir("no_key");
-  const std::string scene = test::source_path("input/default.json");
-  ASSERT_EQ(test::run_quiet(load_scene(scene, with_key), a).exit_code, 0);
-  ASSERT_EQ(test::run_quiet(load_scene(scene, without_key), b).exit_code, 0);
-  const std::string probes = test::read_text(a + "/probes.csv");
-  EXPECT_GT(probes.size(), 100u);
-  EXPECT_EQ(probes, test::read_text(b + "/probes.csv"));
+  const Departure none = run(undrained_strip("none"), "none_key");
+  const Departure no_key = run(without_key, "no_key");
+  const Departure nodal = run(undrained_strip("nodal"), "nodal_key");
+  std::printf(
+      "departure from the point update: none %.2e Pa, no key %.2e Pa (max |p| %.4g Pa), nodal "
+      "%.4g Pa of max |dp| %.4g Pa\n",
+      none.largest, no_key.largest, none.pressure, nodal.largest, nodal.increment);
+  for (const Departure* d : {&none, &no_key}) {
+    EXPECT_GT(d->increment, 0.0);
+    EXPECT_LE(d->largest, 1e-14 * d->pressure);  // round-off of p_new - p_old
+  }
+  EXPECT_GT(nodal.largest, 0.1 * nodal.increment);
 }
 
 // The coarse Terzaghi column of test_terzaghi.cpp with "nodal": isochrones within 0.03 p0 at
