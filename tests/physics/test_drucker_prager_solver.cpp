@@ -58,11 +58,14 @@ TEST(DruckerPragerSolver, BiaxialCompressionStaysInTheConeAndClosesTheEnergyBala
   const json e = test::read_json(dir + "/summary.json")["energy"];
   std::printf(
       "biaxial DP: max yield function %.3e (beta c = %.3g Pa), max plastic strain %.4f, "
-      "plastic dissipation %.4g J/m, balance error %.2e\n",
+      "plastic dissipation %.4g J/m, balance error %.2e of the level %.4g J/m (%.2e of the "
+      "budget)\n",
       worst_yield, beta_c, largest_plastic_strain, e["plastic_dissipation"].get<double>(),
+      e["balance_error_level"].get<double>(), e["level"].get<double>(),
       e["balance_error"].get<double>());
   EXPECT_LE(worst_yield, 1e-8 * beta_c);
   EXPECT_GT(largest_plastic_strain, 1e-3);
   EXPECT_GT(e["plastic_dissipation"].get<double>(), 0.0);
-  EXPECT_LT(e["balance_error"].get<double>(), 0.02);
+  // Against the run's energy level (measured 1.8e-5; the bound was 0.02 of the budget).
+  EXPECT_LT(e["balance_error_level"].get<double>(), 1e-4);
 }

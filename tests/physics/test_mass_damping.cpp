@@ -91,11 +91,14 @@ TEST(MassDamping, FreeVibrationDecaysAtHalfTheDampingRate) {
   const json e = test::read_json(damped_dir + "/summary.json")["energy"];
   std::printf(
       "damped run: damping dissipation %.4g J/m of external work %.4g J/m, balance error "
-      "%.2e\n",
+      "%.2e of the level %.4g J/m (%.2e of the budget)\n",
       e["damping_dissipation"].get<double>(), e["external_work"].get<double>(),
+      e["balance_error_level"].get<double>(), e["level"].get<double>(),
       e["balance_error"].get<double>());
   EXPECT_GT(e["damping_dissipation"].get<double>(), 0.1 * e["external_work"].get<double>());
-  EXPECT_LT(e["balance_error"].get<double>(), 0.01);
+  // Against the run's energy level (measured 7.2e-6; against the budget, which sums the
+  // oscillating work, it is 18 times smaller, and the bound was 0.01 of it).
+  EXPECT_LT(e["balance_error_level"].get<double>(), 5e-5);
 }
 
 // solver.mass_damping = 0 (the default) skips the damping and leaves results bit for bit as

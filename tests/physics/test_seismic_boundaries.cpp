@@ -131,7 +131,8 @@ TEST(TiedLayer, FreeSidesAreNotAShearColumn) {
 // column after the pulse has entered (t = 0.1 s) and after its reflection from the base
 // (t = 0.3 s, the reflected pulse still below the top) give the reflected fraction.
 struct PulseResult {
-  double entered = 0.0, after_reflection = 0.0, absorbed = 0.0, balance_error = 1.0;
+  double entered = 0.0, after_reflection = 0.0, absorbed = 0.0;
+  double balance_error = 1.0, budget_error = 1.0;  // against the level and against the budget
 };
 
 PulseResult pulse_column(bool absorbing, const std::string& name) {
@@ -170,7 +171,8 @@ PulseResult pulse_column(bool absorbing, const std::string& name) {
   EXPECT_EQ(r.status, "completed") << r.message;
   const json summary = test::read_json(dir + "/summary.json");
   result.absorbed = summary["energy"]["absorbed"].get<double>();
-  result.balance_error = summary["energy"]["balance_error"].get<double>();
+  result.balance_error = summary["energy"]["balance_error_level"].get<double>();
+  result.budget_error = summary["energy"]["balance_error"].get<double>();
   return result;
 }
 
@@ -182,13 +184,18 @@ TEST(AbsorbingBoundary, PWaveReflectsLessThanTenPercentOfItsEnergy) {
   const double absorbed_ratio = absorbing.after_reflection / absorbing.entered;
   std::printf("reflected energy: fixed base %.4f, absorbing base %.4f; absorbed %.4f of entered\n",
               fixed_ratio, absorbed_ratio, absorbing.absorbed / absorbing.entered);
+  std::printf(
+      "balance error against the level: absorbing %.2e, fixed %.2e (against the budget "
+      "%.2e, %.2e)\n",
+      absorbing.balance_error, fixed.balance_error, absorbing.budget_error, fixed.budget_error);
   EXPECT_GT(fixed_ratio, 0.9);
   EXPECT_LT(absorbed_ratio, 0.1);
   EXPECT_EQ(fixed.absorbed, 0.0);
   // The dashpot work closes the balance: what left the column is what the dashpots took.
   EXPECT_NEAR(absorbing.absorbed / (absorbing.entered - absorbing.after_reflection), 1.0, 0.05);
-  EXPECT_LT(absorbing.balance_error, 0.01);
-  EXPECT_LT(fixed.balance_error, 0.01);
+  // Against the run's energy level (measured 3.7e-4 and 1.2e-3).
+  EXPECT_LT(absorbing.balance_error, 5e-3);
+  EXPECT_LT(fixed.balance_error, 5e-3);
 }
 
 }  // namespace

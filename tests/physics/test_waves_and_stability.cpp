@@ -127,6 +127,11 @@ TEST(Stability, StableAtNineTenthsOfCriticalDt) {
   ASSERT_EQ(r.exit_code, 0) << r.message;
   EXPECT_EQ(r.steps, 5000);
   const json summary = test::read_json(dir + "/summary.json");
+  std::printf("0.9 dt_crit, 5000 steps: balance error %.2e of the level, %.2e of the budget\n",
+              summary["energy"]["balance_error_level"].get<double>(),
+              summary["energy"]["balance_error"].get<double>());
+  // Reference §6.3's boundedness criterion (energy ratio < 1.05): an unstable run grows by
+  // orders of magnitude within a few hundred steps (next test), so it needs no tighter bound.
   EXPECT_LT(summary["energy"]["balance_error"].get<double>(), 0.05);
 }
 
@@ -230,9 +235,13 @@ TEST(Determinism, OneAndTwoThreadsAndBothSearchesGiveIdenticalProbes) {
   EXPECT_EQ(test::read_text(kd + "/probes.csv"), a);
 }
 
-TEST(Energy, ElasticRunClosesWithinOnePercentOver10000Steps) {
-  // Elastic column, very high permeability (drag rate 0.04 1/s: nearly undamped), smooth load
-  // then free vibration.
+// Elastic column, very high permeability (drag rate 0.04 1/s: nearly undamped), smooth load
+// then free vibration, 10,000 steps (3.35 s). The error is measured against the run's energy
+// level max(|W|, E_k + E_s, E_0) (3.42 J/m): the budget E_0 + sum |delta W| of balance_error
+// grows with every oscillation of the work (to 236 J/m here, 69 times the level), and against
+// it the residual looked 69 times smaller (3.9e-6, under a 1% bound). The residual does not
+// vanish with dt: 9.1e-4, 7.0e-4, 6.1e-4 J/m at cfl 0.8, 0.4, 0.2 over the same 3.35 s.
+TEST(Energy, ElasticRunClosesAgainstItsEnergyLevelOver10000Steps) {
   json j = loaded_column(100.0, 0.8, 10000);
   const Scene scene = test::scene_from(j, "energy");
   const std::string dir = test::temp_dir("energy");
@@ -240,13 +249,16 @@ TEST(Energy, ElasticRunClosesWithinOnePercentOver10000Steps) {
   ASSERT_EQ(r.exit_code, 0) << r.message;
   ASSERT_EQ(r.steps, 10000);
   const json e = test::read_json(dir + "/summary.json")["energy"];
-  std::printf("energy: kinetic %.6g stored %.6g drag %.6g work %.6g error %.3e\n",
-              e["kinetic"].get<double>(), e["stored"].get<double>(),
-              e["drag_dissipation"].get<double>(), e["external_work"].get<double>(),
-              e["balance_error"].get<double>());
+  std::printf(
+      "energy: kinetic %.6g stored %.6g drag %.6g work %.6g residual %.3e J/m; level %.4g J/m "
+      "(error %.3e), budget %.4g J/m (error %.3e)\n",
+      e["kinetic"].get<double>(), e["stored"].get<double>(), e["drag_dissipation"].get<double>(),
+      e["external_work"].get<double>(), e["residual"].get<double>(), e["level"].get<double>(),
+      e["balance_error_level"].get<double>(), e["budget"].get<double>(),
+      e["balance_error"].get<double>());
   EXPECT_GT(e["external_work"].get<double>(), 0.0);
   EXPECT_GT(e["kinetic"].get<double>(), 0.1 * e["external_work"].get<double>());  // still vibrating
-  EXPECT_LT(e["balance_error"].get<double>(), 0.01);
+  EXPECT_LT(e["balance_error_level"].get<double>(), 1e-3);
 }
 
 TEST(Boundaries, PrescribedVelocityOedometerReactions) {
