@@ -533,18 +533,17 @@ bool lme_values_in_closed_hull(double x, double y, const double* nx, const doubl
       if (nearest > kNearFaceTolerance * h) return false;
     }
   }
-  // On the face: a hull vertex, or the edge's line.
+  // On the face (or next to it, where Newton failed): the nearest hull edge a -> b. Within the
+  // near-face tolerance of one of its ends (along the edge; the point is inside the hull, so
+  // it cannot lie beyond both), that vertex's Kronecker delta, else the edge's 1D functions.
   const int a = hull[edge], b = hull[(edge + 1) % hull.size()];
-  for (const int v : {a, b}) {
-    if (std::hypot(x - nx[v], y - ny[v]) <= kHullTolerance * h) {
-      N[v] = 1.0;
-      return true;
-    }
-  }
   const double length = std::hypot(nx[b] - nx[a], ny[b] - ny[a]);
   const double tx = (nx[b] - nx[a]) / length, ty = (ny[b] - ny[a]) / length;
   const double along = (x - nx[a]) * tx + (y - ny[a]) * ty;
-  if (along <= 0.0 || along >= length) return false;  // beyond the edge's ends: outside
+  if (along <= kNearFaceTolerance * h || along >= length - kNearFaceTolerance * h) {
+    N[along <= kNearFaceTolerance * h ? a : b] = 1.0;
+    return true;
+  }
   std::vector<int> face;
   for (int i = 0; i < count; ++i) {
     const double off_line = std::abs(tx * (ny[i] - ny[a]) - ty * (nx[i] - nx[a]));

@@ -47,7 +47,9 @@ int lme_shape_functions(double x, double y, const double* nx, const double* ny, 
 // edge) the limit of the max-ent functions (Arroyo & Ortiz 2006, weak Kronecker-delta
 // property): the nodes off the boundary face vanish and the face's own nodes carry the LME
 // functions of the face alone, with the same beta: on an edge, the 1D LME of the nodes on the
-// edge's line; at a hull vertex, 1 at that node. For probes, which may lie on the boundary.
+// edge's line; at a hull vertex (within 1e-6 h of it along the edge), 1 at that node. Where the
+// 2D Newton fails within 1e-6 h of the boundary, the same face limit (an error of the order of
+// the distance). For probes, which may lie on the boundary.
 // lambda: warm start of the interior case, updated. Returns false outside the hull (or if
 // Newton fails).
 inline constexpr double kHullTolerance = 1e-9;

@@ -719,3 +719,38 @@ TEST(LmeValuesInClosedHull, InteriorEdgeVertexAndOutside) {
   closed_hull_values(line, 1.5, 0.1, settings_for(1.8), &ok);
   EXPECT_FALSE(ok);
 }
+
+// A probe on the top edge of a 1 m wide column (h = 0.5 m, three nodes a row) whose middle top
+// node has moved 2.4e-10 m less than the corners: the point, a convex combination of the top
+// nodes, lies 1.2e-9 h below that node, inside the hull but within the 2D Newton's reach of its
+// boundary, next to two edges and a vertex. It gets the vertex's Kronecker delta (error of
+// the order of the distance); so does a point on an edge 1e-8 h from a corner.
+TEST(LmeValuesInClosedHull, NextToAHullVertex) {
+  const NodeSet nodes = {{0, 0.5, 1, 0, 0.5, 1, 0, 0.5, 1},
+                         {8.9999999980633802, 8.9999999988136583, 8.9999999980633802,
+                          9.4999999931395323, 9.4999999907942296, 9.4999999931395323,
+                          9.9999998372648395, 9.999999839686879, 9.9999998372648395}};
+  const LmeSettings settings = settings_for(1.8, 0.5);
+  bool ok = false;
+  const double x = 0.5, y = 9.9999998390851044;
+  const std::vector<double> N = closed_hull_values(nodes, x, y, settings, &ok);
+  ASSERT_TRUE(ok);
+  double sum = 0.0, sx = 0.0, sy = 0.0;
+  for (int a = 0; a < nodes.size(); ++a) {
+    sum += N[a];
+    sx += N[a] * nodes.x[a];
+    sy += N[a] * nodes.y[a];
+  }
+  EXPECT_EQ(N[7], 1.0);
+  EXPECT_NEAR(sum, 1.0, 1e-15);
+  EXPECT_NEAR(sx, x, 1e-6 * settings.spacing);
+  EXPECT_NEAR(sy, y, 1e-6 * settings.spacing);
+
+  const NodeSet grid_nodes =
+      within(grid(11, 11, 1.0), 0.0, 0.0, settings_for(1.8).support_radius());
+  const std::vector<double> corner =
+      closed_hull_values(grid_nodes, 1e-8, 0.0, settings_for(1.8), &ok);
+  ASSERT_TRUE(ok);
+  for (int a = 0; a < grid_nodes.size(); ++a)
+    EXPECT_NEAR(corner[a], grid_nodes.x[a] == 0.0 && grid_nodes.y[a] == 0.0 ? 1.0 : 0.0, 1e-6);
+}
