@@ -12,9 +12,9 @@
 //     current nodes within the support radius (in the closed hull: on a boundary, those of the
 //     boundary face; lme_values_in_closed_hull);
 //   - point fields (pore pressure, stress, J, porosity, plastic strain) are a linear
-//     moving-least-squares fit over the points within the support radius of x, weights
-//     w_p = V_p exp(-beta |x_p - x|^2) with the LME beta = gamma / h^2: f(x) = a of the
-//     minimiser of sum w_p (f_p - a - b . (x_p - x))^2. It reproduces constant and linear
+//     moving-least-squares fit (fit_points) over the points within two support radii of x,
+//     weights w_p = V_p exp(-beta |x_p - x|^2 / 4) with the LME beta = gamma / h^2: f(x) = a of
+//     the minimiser of sum w_p (f_p - a - b . (x_p - x))^2. It reproduces constant and linear
 //     fields exactly (also next to a boundary, where it extrapolates) and averages out the
 //     zigzag between the two points of a structured cell.
 // Both evaluate serially in a fixed order: the values do not depend on the thread count.
