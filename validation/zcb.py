@@ -18,10 +18,12 @@ usage: /usr/bin/python3 validation/zcb.py --self-test
            writes SCENE.json with node spacing SPACING (column two cells wide) and a probe at
            every material point of its first cell column (for the resolved P3 run).
 
-The scenes input/zcb_p*.json probe every material point of the first cell column: the
+The scenes input/zcb_p*.json probe at every material point of the first cell column: the
 rectangle mesher puts the two points of a cell at 1/3 and 2/3 of its height (triangle
 barycentres), and the pore pressures of the two zigzag by a few per cent of q near the
-drained top, so a single probe per cell would show a bias that the depth interpolation removes.
+drained top. With the default probe sampling ("interpolate", input/README.md) the probes read
+a moving-least-squares fit over the points around them, which averages the zigzag out; with
+"sample": "nearest" they read the points themselves (validation/probe_sampling.py compares).
 """
 import json
 import math

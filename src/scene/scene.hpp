@@ -142,10 +142,10 @@ struct ProbeSpec {
   // interpolated at its position (solver/probes.hpp).
   enum class Sample { nearest, interpolate };
   std::string name;
-  std::string field;                  // see input/README.md for the list
-  std::array<double, 2> point{0, 0};  // for point fields [m], initial configuration
-  std::string boundary;               // for field "reaction"
-  Sample sample = Sample::nearest;    // for point fields
+  std::string field;                    // see input/README.md for the list
+  std::array<double, 2> point{0, 0};    // for point fields [m], initial configuration
+  std::string boundary;                 // for field "reaction"
+  Sample sample = Sample::interpolate;  // for point fields
 };
 
 struct OutputSpec {

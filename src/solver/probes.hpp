@@ -4,10 +4,11 @@
 // A probe at a point reads the model in one of two ways (ProbeSpec::Sample):
 // - nearest: the material point (point fields) or node (u, w) nearest to the probe's point in
 //   the meshed configuration, for the whole run.
-// - interpolate: at the probe's current position. The probe moves with the body: it is tied to
-//   the nodes around its point by the LME functions N_a(X) of the meshed configuration, so its
-//   position is x = sum_a N_a(X) x_a and its displacement sum_a N_a(X) u_a (as a material point
-//   of the mesh, whose x_p = sum N x_a holds initially; no incremental drift). At x:
+// - interpolate (the default): at the probe's current position. The probe moves with the
+//   body: it is tied to the nodes around its point by the LME functions N_a(X) of the meshed
+//   configuration, so its position is x = sum_a N_a(X) x_a and its displacement
+//   sum_a N_a(X) u_a (as a material point of the mesh, whose x_p = sum N x_a holds initially; no
+//   incremental drift). At x:
 //   - node fields (u, w, velocity) are sum_a N_a(x) f_a, with the LME functions at x of the
 //     current nodes within the support radius (in the closed hull: on a boundary, those of the
 //     boundary face; lme_values_in_closed_hull);

@@ -575,11 +575,11 @@ TEST(SceneErrors, UnknownBoundaryNames) {
 
 TEST(SceneParse, ProbeSampling) {
   json j = base();
-  EXPECT_EQ(parse(j).output.probes[0].sample, otm::ProbeSpec::Sample::nearest);  // default
-  j["output"]["probes"][0]["sample"] = "interpolate";
-  EXPECT_EQ(parse(j).output.probes[0].sample, otm::ProbeSpec::Sample::interpolate);
+  EXPECT_EQ(parse(j).output.probes[0].sample, otm::ProbeSpec::Sample::interpolate);  // default
   j["output"]["probes"][0]["sample"] = "nearest";
   EXPECT_EQ(parse(j).output.probes[0].sample, otm::ProbeSpec::Sample::nearest);
+  j["output"]["probes"][0]["sample"] = "interpolate";
+  EXPECT_EQ(parse(j).output.probes[0].sample, otm::ProbeSpec::Sample::interpolate);
   j["output"]["probes"][0]["sample"] = "linear";
   expect_error_at(j, "output.probes.0.sample", "allowed \"nearest\", \"interpolate\"");
   j = base();
