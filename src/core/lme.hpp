@@ -51,6 +51,21 @@ int lme_shape_functions(double x, double y, const double* nx, const double* ny, 
                         const LmeSettings& settings, const Metric& metric, double lambda[2],
                         double* N, double* dNdx, double* dNdy);
 
+// Values alone (no gradients) at any point of the CLOSED convex hull of the nodes, its boundary
+// included (where lme_shape_functions fails: lambda runs off to infinity). Strictly inside,
+// the functions of lme_shape_functions. On the boundary (within kHullTolerance h of a hull
+// edge) the limit of the max-ent functions (Arroyo & Ortiz 2006, weak Kronecker-delta
+// property): the nodes off the boundary face vanish and the face's own nodes carry the LME
+// functions of the face alone, with the same beta: on an edge, the 1D LME of the nodes on the
+// edge's line; at a hull vertex (within 1e-6 h of it along the edge), 1 at that node. Where the
+// 2D Newton fails within 1e-6 h of the boundary, the same face limit (an error of the order of
+// the distance). For probes, which may lie on the boundary.
+// lambda: warm start of the interior case, updated. Returns false outside the hull (or if
+// Newton fails).
+inline constexpr double kHullTolerance = 1e-9;
+bool lme_values_in_closed_hull(double x, double y, const double* nx, const double* ny, int count,
+                               const LmeSettings& settings, double lambda[2], double* N);
+
 // Linearisation of the LME functions at one point (reference §6.5): given the converged N_a at
 // d_a = x - x_a (J = sum N d (x) d, r = 0), the multiplier lambda and the metric B, and
 // variations delta d_a of the offsets and delta B of the metric, writes delta N_a and
