@@ -39,7 +39,8 @@ CommandLine parse(int argc, char** argv) {
   if (argc < 3) throw otm::SceneError("otmsoil: missing command or scene file");
   c.command = argv[1];
   if (c.command != "run" && c.command != "check") {
-    throw otm::SceneError("otmsoil: unknown command \"" + c.command + "\"; allowed: run, check");
+    throw otm::SceneError("otmsoil: unknown command \"" + otm::excerpt(c.command) +
+                          "\"; allowed: run, check");
   }
   c.scene = argv[2];
   for (int i = 3; i < argc; ++i) {
@@ -61,7 +62,7 @@ CommandLine parse(int argc, char** argv) {
     } else if (arg == "--set") {
       c.overrides.push_back(value());
     } else {
-      throw otm::SceneError("otmsoil: unknown option \"" + arg + "\"");
+      throw otm::SceneError("otmsoil: unknown option \"" + otm::excerpt(arg) + "\"");
     }
   }
   return c;

@@ -21,6 +21,34 @@
 
 namespace otm {
 
+std::string escape_control_characters(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      static const char kHex[] = "0123456789abcdef";
+      out += {'\\', 'x', kHex[byte >> 4], kHex[byte & 0xf]};
+    }
+  }
+  return out;
+}
+
+std::string excerpt(const std::string& text) {
+  if (text.size() <= kMaxExcerpt) return text;
+  std::size_t cut = kMaxExcerpt - 3;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return text.substr(0, cut) + "...";
+}
+
 namespace {
 
 using json = nlohmann::json;
@@ -34,11 +62,34 @@ std::string fmt(double v) {
   return s.str();
 }
 
+// Writes `value` as JSON into `out` until `out` holds more than kMaxExcerpt characters: a value
+// may be an array of a million numbers, and only its beginning is shown.
+void append_excerpt(const json& value, std::string& out) {
+  const auto dump = [](const json& scalar) {
+    return scalar.dump(-1, ' ', false, json::error_handler_t::replace);
+  };
+  if (value.is_array() || value.is_object()) {
+    out += value.is_array() ? '[' : '{';
+    bool first = true;
+    for (auto it = value.begin(); it != value.end() && out.size() <= kMaxExcerpt; ++it) {
+      if (!first) out += ',';
+      first = false;
+      if (value.is_object()) out += dump(json(excerpt(it.key()))) + ':';
+      append_excerpt(it.value(), out);
+    }
+    out += value.is_array() ? ']' : '}';
+  } else if (value.is_string()) {
+    out += dump(json(excerpt(value.get_ref<const std::string&>())));
+  } else {
+    out += dump(value);
+  }
+}
+
+// A value as it is quoted in messages: valid JSON when short, else its beginning and "...".
 std::string show(const json& value) {
-  constexpr std::size_t kMaxShown = 80;
-  std::string text = value.dump();
-  if (text.size() > kMaxShown) text = text.substr(0, kMaxShown - 3) + "...";
-  return text;
+  std::string text;
+  append_excerpt(value, text);
+  return excerpt(text);
 }
 
 std::string quoted_list(const std::vector<std::string>& names) {
@@ -100,7 +151,8 @@ class Loc {
   const std::string& file() const { return *file_; }
 
   [[noreturn]] void fail(const std::string& message) const {
-    throw SceneError(*file_ + ": " + (path_.empty() ? "(top level)" : path_) + ": " + message);
+    throw SceneError(*file_ + ": " + (path_.empty() ? "(top level)" : excerpt(path_)) + ": " +
+                     message);
   }
   [[noreturn]] void fail(const json& value, const std::string& message) const {
     fail(show(value) + " " + message);
@@ -354,7 +406,7 @@ json parse_json(const std::string& text, const std::string& file) {
 }
 
 void apply_override(json& root, const std::string& text, const std::string& file) {
-  const std::string where = file + ": --set \"" + text + "\": ";
+  const std::string where = file + ": --set \"" + excerpt(text) + "\": ";
   const auto eq = text.find('=');
   if (eq == std::string::npos)
     throw SceneError(where + "malformed override; expected key.path=value");
@@ -365,7 +417,8 @@ void apply_override(json& root, const std::string& text, const std::string& file
   for (std::string part; std::getline(split, part, '.');) parts.push_back(part);
   if (key.empty() || key.back() == '.' ||
       std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
-    throw SceneError(where + "malformed key path \"" + key + "\"; expected key.path=value");
+    throw SceneError(where + "malformed key path \"" + excerpt(key) +
+                     "\"; expected key.path=value");
 
   json value = json::parse(value_text, nullptr, /*allow_exceptions=*/false);
   if (value.is_discarded()) value = value_text;  // a plain string: --set soil.model=hencky
@@ -381,16 +434,16 @@ void apply_override(json& root, const std::string& text, const std::string& file
       });
       const std::size_t index = numeric && part.size() < 10 ? std::stoul(part) : SIZE_MAX;
       if (index > node->size())
-        throw SceneError(where + walked + " is an array of " + std::to_string(node->size()) +
-                         " entries; \"" + part + "\" is not an index in 0.." +
-                         std::to_string(node->size()));
+        throw SceneError(where + excerpt(walked) + " is an array of " +
+                         std::to_string(node->size()) + " entries; \"" + excerpt(part) +
+                         "\" is not an index in 0.." + std::to_string(node->size()));
       if (index == node->size()) node->push_back(nullptr);  // index == size appends
       node = &(*node)[index];
     } else if (node->is_object()) {
       node = &(*node)[part];
     } else {
-      throw SceneError(where + walked + " is " + described_type(*node) + "; cannot set key \"" +
-                       part + "\" inside it");
+      throw SceneError(where + excerpt(walked) + " is " + described_type(*node) +
+                       "; cannot set key \"" + excerpt(part) + "\" inside it");
     }
     walked += (walked.empty() ? "" : ".") + part;
   }

@@ -14,11 +14,23 @@
 
 namespace otm {
 
+// `text` with every control character (bytes 0x00-0x1f and 0x7f) written as an escape:
+// \n, \r, \t, else \xNN. Messages echo file names, key paths and record lines as given;
+// escaped, a newline cannot split a message and a NUL cannot cut it short.
+std::string escape_control_characters(const std::string& text);
+
+// Values, file lines, override texts and key paths quoted in messages are cut to this many
+// characters: `text` itself when short, else its beginning and "...".
+inline constexpr std::size_t kMaxExcerpt = 80;
+std::string excerpt(const std::string& text);
+
 // Raised for any bad input; what() is the one-line message
-// "<file>: <key>: <value> <what is allowed>". The CLI prints it and exits with code 2.
+// "<file>: <key>: <value> <what is allowed>" (control characters escaped). The CLI prints it
+// and exits with code 2.
 class SceneError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit SceneError(const std::string& message)
+      : std::runtime_error(escape_control_characters(message)) {}
 };
 
 struct GeometrySpec {

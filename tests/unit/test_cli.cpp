@@ -1,39 +1,25 @@
 // The command line on bad input: one line naming the file and the key, exit code 2, and
 // existing output left untouched. Also `otmsoil check` on a good scene.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "../support/command_line.hpp"
 #include "../support/scratch_directory.hpp"
 
 namespace {
 
-struct Outcome {
-  int exit_code;
-  std::string output;
-};
+using otm::test::Outcome;
 
 Outcome run(const std::string& arguments) {
-  const std::string command = std::string(OTMSOIL_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (pipe && std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  return otm::test::run_otmsoil(arguments);
 }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return otm::test::read_text_file(path);
 }
 
 std::string good_scene() {

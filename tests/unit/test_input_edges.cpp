@@ -1,0 +1,111 @@
+// The input edges of issue 12, one test per class: each bad input ends in a SceneError (exit
+// code 2 on the command line) with one line naming the file and the key, never in a crash, a
+// hang, an out-of-memory, exit code 1 or 3, or a `check` report with nan in it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "../support/command_line.hpp"
+#include "../support/scratch_directory.hpp"
+#include "scene/scene.hpp"
+#include "solver/run.hpp"
+
+using nlohmann::json;
+using otm::SceneError;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kFile = "input/edge.json";
+
+// A small valid scene: a 1 m x 2 m saturated column at h = 0.1 m.
+json base() {
+  return json::parse(R"({
+    "geometry": { "type": "rectangle", "width": 1, "height": 2, "spacing": 0.1 },
+    "soil": { "model": "hencky", "young_modulus": 1e7, "poisson_ratio": 0.3,
+              "solid_density": 2700, "porosity": 0.4 },
+    "water": { "bulk_modulus": 2e9, "permeability": 1e-4 },
+    "time": { "end": 1.0 },
+    "boundaries": { "bottom": { "u_y": "fixed" } },
+    "loads": [ { "boundary": "top", "traction": [0, -1e4] } ]
+  })");
+}
+
+std::string write(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+// The message must be one line, start with "<file>: " and name `key`.
+void expect_one_line_naming(const std::string& message, const std::string& file,
+                            const std::string& key) {
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  EXPECT_EQ(message.rfind(file + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find(key), std::string::npos) << key << " not named in: " << message;
+}
+
+// The SceneError of parsing `text` (and, when it parses, of preparing the model), checked to
+// be one line naming `key`; "" and a failure if there is none.
+std::string rejection(const std::string& text, const std::string& key,
+                      const std::vector<std::string>& overrides = {},
+                      const std::string& file = kFile) {
+  try {
+    otm::prepare_model(otm::parse_scene(text, file, overrides));
+  } catch (const SceneError& e) {
+    expect_one_line_naming(e.what(), file, key);
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted; expected an error naming " << key;
+  return "";
+}
+
+std::string rejection(const json& j, const std::string& key,
+                      const std::vector<std::string>& overrides = {}) {
+  return rejection(j.dump(), key, overrides);
+}
+
+// `otmsoil <arguments>` must exit with code 2 and print one line naming `file` and `key`.
+otm::test::Outcome expect_exit_2(const std::string& arguments, const std::string& file,
+                                 const std::string& key) {
+  const otm::test::Outcome o = otm::test::run_otmsoil(arguments, 60);
+  EXPECT_EQ(o.exit_code, 2) << arguments << "\n" << o.output.substr(0, 2000);
+  EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << o.output.substr(0, 2000);
+  if (!o.output.empty()) expect_one_line_naming(o.output.substr(0, o.output.size() - 1), file, key);
+  return o;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+// 10. Control characters in keys, file names and record lines were echoed raw.
+TEST(InputEdges, ControlCharactersAreEscaped) {
+  std::string text = base().dump();
+  text.replace(text.find("\"porosity\""), 10, "\"poro\\nsity\\u0000x\"");
+  const std::string m = rejection(text, "soil.poro\\nsity\\x00x: unknown key");
+  EXPECT_TRUE(has(m, "did you mean \"porosity\"?")) << m;  // the NUL did not cut it short
+  const fs::path dir = otm::test::scratch_directory();
+  write(dir / "motion.txt", "0 0\n0.1 1\x01\n");
+  json record = base();
+  record["base_acceleration"] = {{"amplitude", 1},
+                                 {"time_function", {{"type", "record"}, {"file", "motion.txt"}}}};
+  const std::string path = write(dir / "record.json", record.dump());
+  try {
+    otm::load_scene(path);
+    ADD_FAILURE() << "a record line with a control character accepted";
+  } catch (const SceneError& e) {
+    expect_one_line_naming(e.what(), path, "line 2: value \"1\\x01\" is not a finite number");
+  }
+  const std::string odd = write(dir / "a\nb.json", "{\"geometry\": 1}");
+  expect_exit_2("check '" + odd + "'", (dir / "a\\nb.json").string(), "geometry");
+  EXPECT_EQ(otm::escape_control_characters(std::string("a\tb\rc\x7f\0d", 8)),
+            "a\\tb\\rc\\x7f\\x00d");
+}
