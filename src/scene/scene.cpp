@@ -355,51 +355,118 @@ E peek_enum(const json& j, const Loc& loc, const std::string& key, const EnumTab
 // ---------------------------------------------------------------------------------------------
 // JSON text and overrides
 
-json parse_json(const std::string& text, const std::string& file) {
-  // Duplicate keys are silently merged by nlohmann::json; catch them with the parser callback.
+// Nested arrays and objects a scene may use (the schema needs 5): deeper text is rejected
+// before it becomes JSON values, whose destruction and printing recurse once per level.
+constexpr std::size_t kMaxNesting = 64;
+
+// A text that is not JSON at all (a syntax error); the message starts with "line L, column C".
+struct MalformedJson {
+  std::string what;
+};
+
+// The checks nlohmann::json leaves to its user, run over the text before it is parsed into
+// values: nesting depth, duplicate keys (merged silently by the parser) and numbers beyond
+// the double range (reported without their place). Each is a SceneError naming the key path
+// (`prefix` + path); a syntax error is a MalformedJson.
+class StructureCheck : public nlohmann::json_sax<json> {
+ public:
+  StructureCheck(const std::string& text, std::string where, std::string root)
+      : text_(text), where_(std::move(where)), root_(std::move(root)) {}
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& name) override {
+    Frame& top = stack_.back();
+    top.key = name;
+    if (!top.keys.insert(name).second) fail("duplicate key; a key may appear once per object");
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& token,
+                   const nlohmann::detail::exception& e) override {
+    if (e.id == 406)  // out_of_range.406: number overflow
+      fail(excerpt(token) + " (" + place(position, token) +
+           ") is out of range; allowed numbers of magnitude below 1.8e308");
+    // e.what(): "[json.exception.parse_error.101] parse error at line 3, column 6: <why>",
+    // <why> ending in "; last read: '<token>'", the text since the token began (a whole
+    // comment block, say): that part is cut to an excerpt.
+    std::string what = e.what();
+    const auto at = what.find("line ");
+    if (at != std::string::npos) what = what.substr(at);
+    const std::string last_read = "; last read: '";
+    const auto cut = what.find(last_read);
+    if (cut != std::string::npos && what.back() == '\'') {
+      const std::size_t begin = cut + last_read.size();
+      what = what.substr(0, begin) + excerpt(what.substr(begin, what.size() - begin - 1)) + "'";
+    }
+    throw MalformedJson{what};
+  }
+
+ private:
   struct Frame {
     bool is_array = false;
     std::size_t index = 0;  // array: element being read
     std::string key;        // object: key being read
     std::set<std::string> keys;
   };
-  std::vector<Frame> stack;
-  const auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        stack.push_back(Frame{event == json::parse_event_t::array_start, 0, {}, {}});
-        break;
-      case json::parse_event_t::key: {
-        Frame& top = stack.back();
-        top.key = parsed.get<std::string>();
-        if (!top.keys.insert(top.key).second) {
-          std::string path;
-          for (const Frame& f : stack)
-            path += (path.empty() ? "" : ".") + (f.is_array ? std::to_string(f.index) : f.key);
-          throw SceneError(file + ": " + path +
-                           ": duplicate key; a key may appear once per object");
-        }
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        stack.pop_back();
-        if (!stack.empty() && stack.back().is_array) ++stack.back().index;
-        break;
-      case json::parse_event_t::value:
-        if (!stack.empty() && stack.back().is_array) ++stack.back().index;
-        break;
-    }
+
+  bool value() {
+    if (!stack_.empty() && stack_.back().is_array) ++stack_.back().index;
     return true;
-  };
+  }
+  bool open(bool is_array) {
+    if (stack_.size() >= kMaxNesting)
+      fail("nests arrays and objects deeper than " + std::to_string(kMaxNesting) +
+           " levels; allowed at most " + std::to_string(kMaxNesting));
+    stack_.push_back(Frame{is_array, 0, {}, {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return value();
+  }
+  // "line L, column C" of the token that ends at byte `end` (both counted from 1).
+  std::string place(std::size_t end, const std::string& token) const {
+    const std::size_t start = std::min(end, text_.size()) - std::min(end, token.size());
+    const std::size_t newline = start == 0 ? std::string::npos : text_.rfind('\n', start - 1);
+    const std::size_t line_begin = newline == std::string::npos ? 0 : newline + 1;
+    const auto line = 1 + std::count(text_.begin(), text_.begin() + start, '\n');
+    return "line " + std::to_string(line) + ", column " + std::to_string(start - line_begin + 1);
+  }
+  [[noreturn]] void fail(const std::string& message) const {
+    std::string path = root_;
+    for (const Frame& f : stack_)
+      path += (path.empty() ? "" : ".") + (f.is_array ? std::to_string(f.index) : f.key);
+    throw SceneError(where_ + (path.empty() ? "(top level)" : excerpt(path)) + ": " + message);
+  }
+
+  const std::string& text_;
+  std::string where_, root_;
+  std::vector<Frame> stack_;
+};
+
+// Parses `text` (comments allowed) after the structure check; `root` is the key path of the
+// text's value (empty for a scene, the overridden key for a --set value).
+json parse_checked(const std::string& text, const std::string& where, const std::string& root) {
+  StructureCheck check(text, where, root);
+  json::sax_parse(text, &check, json::input_format_t::json, /*strict=*/true,
+                  /*ignore_comments=*/true);
+  return json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
+}
+
+json parse_json(const std::string& text, const std::string& file) {
   try {
-    return json::parse(text, callback, /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    // e.what(): "[json.exception.parse_error.101] parse error at line 3, column 6: <why>"
-    std::string what = e.what();
-    const auto at = what.find("line ");
-    what = at == std::string::npos ? what : what.substr(at);
+    return parse_checked(text, file + ": ", "");
+  } catch (const MalformedJson& e) {
+    std::string what = e.what;
     std::replace(what.begin(), what.end(), '\n', ' ');
     throw SceneError(file + ": malformed JSON at " + what);
   }
@@ -419,9 +486,16 @@ void apply_override(json& root, const std::string& text, const std::string& file
       std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
     throw SceneError(where + "malformed key path \"" + excerpt(key) +
                      "\"; expected key.path=value");
+  if (parts.size() > kMaxNesting)
+    throw SceneError(where + "key path of " + std::to_string(parts.size()) +
+                     " parts; allowed at most " + std::to_string(kMaxNesting));
 
-  json value = json::parse(value_text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) value = value_text;  // a plain string: --set soil.model=hencky
+  json value;
+  try {
+    value = parse_checked(value_text, where, key);
+  } catch (const MalformedJson&) {
+    value = value_text;  // a plain string: --set soil.model=hencky
+  }
 
   json* node = &root;
   std::string walked;

@@ -86,6 +86,55 @@ bool has(const std::string& text, const std::string& part) {
 
 }  // namespace
 
+// 1. time.end nested 200,000 levels deep crashed (SIGSEGV) while the message printed it.
+TEST(InputEdges, DeeplyNestedValuesAreRejectedWhenRead) {
+  const fs::path dir = otm::test::scratch_directory();
+  std::string text = base().dump();
+  text.replace(text.find("\"end\":1.0"), 9,
+               "\"end\":" + std::string(200000, '[') + std::string(200000, ']'));
+  const std::string path = write(dir / "deep.json", text);
+  const auto o = expect_exit_2("check " + path, path, "time.end.0.0.0");
+  EXPECT_TRUE(has(o.output, "nests arrays and objects deeper than 64 levels")) << o.output;
+  EXPECT_LT(o.output.size(), 400u);
+  // The same through --set (50,000 levels); the echoed override is cut short.
+  const std::string scene = write(dir / "scene.json", base().dump());
+  const auto set = expect_exit_2("check " + scene + " --set 'time.end=" + std::string(50000, '[') +
+                                     std::string(50000, ']') + "'",
+                                 scene, "--set");
+  EXPECT_TRUE(has(set.output, ": time.end.0.0.0")) << set.output;
+  EXPECT_LT(set.output.size(), 400u);
+  // 64 levels (the scene, "time" and 62 arrays) are read, and the value is the wrong type; a
+  // long value is quoted by its beginning.
+  std::string deep64 = base().dump();
+  deep64.replace(deep64.find("\"end\":1.0"), 9,
+                 "\"end\":" + std::string(62, '[') + "1" + std::string(62, ']'));
+  EXPECT_TRUE(has(rejection(deep64, "time.end"), "is an array; expected a number"));
+  json long_value = base();
+  long_value["time"]["end"] = std::vector<double>(100000, 1.5);
+  const std::string m = rejection(long_value, "time.end");
+  EXPECT_TRUE(has(m, "[1.5,1.5,1.5")) << m;
+  EXPECT_LT(m.size(), 200u) << m;
+}
+
+// 2. A number beyond the double range gave exit code 1 and the JSON library's message.
+TEST(InputEdges, NumberOverflowNamesTheKeyAndThePlace) {
+  std::string text = base().dump(2);
+  text.replace(text.find("0.4"), 3, "1e400");
+  const std::string m = rejection(text, "soil.porosity");
+  EXPECT_TRUE(has(m, "soil.porosity: 1e400 (line ")) << m;
+  EXPECT_TRUE(has(m, "is out of range; allowed numbers of magnitude below 1.8e308")) << m;
+  text = base().dump();
+  text.replace(text.find("-10000.0"), 8, "-1e400");
+  EXPECT_TRUE(has(rejection(text, "loads.0.traction.1"), "-1e400"));
+  EXPECT_TRUE(
+      has(rejection(base(), "--set", {"soil.porosity=2e999"}), "soil.porosity: 2e999 (line 1"));
+  const fs::path dir = otm::test::scratch_directory();
+  text = base().dump();
+  text.replace(text.find("0.4"), 3, "1e400");
+  const std::string path = write(dir / "overflow.json", text);
+  expect_exit_2("check " + path, path, "soil.porosity");
+}
+
 // 10. Control characters in keys, file names and record lines were echoed raw.
 TEST(InputEdges, ControlCharactersAreEscaped) {
   std::string text = base().dump();

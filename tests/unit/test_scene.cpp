@@ -326,6 +326,17 @@ TEST(SceneErrors, MalformedJsonReportsLineAndColumn) {
       << message;
 }
 
+TEST(SceneErrors, MalformedJsonQuotesAnExcerptOfWhatItRead) {
+  // The parser reports the text since the token began: here a whole block of comments.
+  std::string comments;
+  for (int i = 0; i < 50; ++i) comments += "// comment line " + std::to_string(i) + "\n";
+  const std::string message = error_of_text("{ \"time\": /" + comments + "x }");
+  EXPECT_EQ(message.rfind(std::string(kFile) + ": malformed JSON at line 51, column 1", 0), 0u)
+      << message;
+  EXPECT_TRUE(has(message, "; last read: '")) << message;
+  EXPECT_LT(message.size(), 300u) << message;
+}
+
 TEST(SceneErrors, DuplicateKey) {
   std::string text = base().dump();
   text.insert(text.find("\"porosity\""), "\"porosity\": 0.2, ");
