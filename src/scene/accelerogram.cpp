@@ -3,10 +3,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
+#include "scene/input_file.hpp"
 #include "scene/scene.hpp"
 
 namespace otm {
@@ -47,13 +47,16 @@ bool parse_double(const std::string& text, double& value) {
   return end == text.c_str() + text.size() && errno == 0 && std::isfinite(value);
 }
 
+std::string quoted(const std::string& text) {
+  return "\"" + excerpt(text) + "\"";
+}
+
 }  // namespace
 
 TimeFunction read_record(const std::string& path, const std::string& scene_file,
                          const std::string& key) {
   const std::string where = scene_file + ": " + key + ": " + path;
-  std::ifstream in(path);
-  if (!in) throw SceneError(where + ": cannot open (no such readable file)");
+  std::istringstream in(read_input_file(path, kMaxRecordBytes, where));
   TimeFunction f;
   f.type = TimeFunction::Type::record;
   std::string line;
@@ -69,9 +72,9 @@ TimeFunction read_record(const std::string& path, const std::string& scene_file,
                        " fields; expected two columns, time [s] and value");
     double t = 0.0, v = 0.0;
     if (!parse_double(fields[0], t))
-      throw SceneError(at + "time \"" + fields[0] + "\" is not a finite number");
+      throw SceneError(at + "time " + quoted(fields[0]) + " is not a finite number");
     if (!parse_double(fields[1], v))
-      throw SceneError(at + "value \"" + fields[1] + "\" is not a finite number");
+      throw SceneError(at + "value " + quoted(fields[1]) + " is not a finite number");
     if (!f.times.empty() && !(t > f.times.back())) {
       std::ostringstream s;
       s.precision(15);

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "scene/accelerogram.hpp"
+#include "scene/input_file.hpp"
 
 namespace otm {
 
@@ -1305,15 +1306,7 @@ Scene parse_scene(const std::string& text, const std::string& path,
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw SceneError(path + ": cannot open: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(path + ": cannot read: " + std::strerror(errno));
-  return parse_scene(text.str(), path, overrides);
+  return parse_scene(read_input_file(path, kMaxSceneBytes, path), path, overrides);
 }
 
 }  // namespace otm

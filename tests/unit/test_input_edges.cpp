@@ -12,6 +12,7 @@
 
 #include "../support/command_line.hpp"
 #include "../support/scratch_directory.hpp"
+#include "scene/input_file.hpp"
 #include "scene/scene.hpp"
 #include "solver/run.hpp"
 
@@ -133,6 +134,26 @@ TEST(InputEdges, NumberOverflowNamesTheKeyAndThePlace) {
   text.replace(text.find("0.4"), 3, "1e400");
   const std::string path = write(dir / "overflow.json", text);
   expect_exit_2("check " + path, path, "soil.porosity");
+}
+
+// 7b. A scene or a record that is not a regular file (/dev/zero) was read forever.
+TEST(InputEdges, FilesAreRegularAndBounded) {
+  const fs::path dir = otm::test::scratch_directory();
+  expect_exit_2("check /dev/zero", "/dev/zero", "cannot open: not a regular file");
+  json record = base();
+  record["base_acceleration"] = {{"amplitude", 1},
+                                 {"time_function", {{"type", "record"}, {"file", "/dev/zero"}}}};
+  const std::string path = write(dir / "record.json", record.dump());
+  expect_exit_2("check " + path, path, "base_acceleration.time_function.file: /dev/zero");
+  const std::string big = write(dir / "big.txt", std::string(5000, '#'));
+  try {
+    otm::read_input_file(big, 4096, "prefix");
+    ADD_FAILURE() << "a 5000-byte file read with a 4096-byte cap";
+  } catch (const SceneError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "prefix: larger than 4096 bytes; allowed a file of at most 4096 bytes");
+  }
+  EXPECT_EQ(otm::read_input_file(big, 5000, "prefix").size(), 5000u);
 }
 
 // 10. Control characters in keys, file names and record lines were echoed raw.
