@@ -291,6 +291,14 @@ Discretisation read_gmsh_model(double spacing, const std::string& scene_file,
     for (std::size_t k = 0; k < node_tags.size(); ++k) {
       const auto found = index_of_tag.find(node_tags[k]);
       if (found == index_of_tag.end()) continue;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double v = coordinates[3 * k + c];
+        if (!std::isfinite(v) || std::abs(v) > kMaxSpacingsFromOrigin * spacing)
+          fail(scene_file, key,
+               "node " + std::to_string(node_tags[k]) + " has " + "xyz"[c] + " = " + number(v) +
+                   "; allowed finite coordinates within " + number(kMaxSpacingsFromOrigin) +
+                   " spacings (geometry.spacing = " + number(spacing) + ") of 0");
+      }
       if (std::abs(coordinates[3 * k + 2]) > 1e-9 * spacing)
         fail(scene_file, key,
              "node " + std::to_string(node_tags[k]) + " has z = " + number(coordinates[3 * k + 2]) +
@@ -380,10 +388,12 @@ Discretisation discretise_polygon(const GeometrySpec& g, const std::string& scen
     if (!std::isfinite(v[i][0]) || !std::isfinite(v[i][1]))
       fail(scene_file, "geometry.vertices", "vertex " + std::to_string(i) + " is not finite");
     const auto& q = v[(i + 1) % n];
-    if (std::hypot(q[0] - v[i][0], q[1] - v[i][1]) <= 1e-9 * g.spacing)
+    const double length = std::hypot(q[0] - v[i][0], q[1] - v[i][1]);
+    if (!(length > 1e-9 * g.spacing))
       fail(scene_file, "geometry.vertices",
-           "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
-               " coincide; edges must have a positive length");
+           "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " are " +
+               number(length) + " m apart, less than 1e-9 x geometry.spacing = " +
+               number(g.spacing) + "; allowed edges longer than 1e-9 spacings");
   }
   const double twice_area = polygon_twice_area(v);
   if (!(twice_area > 0.0))

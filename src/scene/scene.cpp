@@ -56,11 +56,16 @@ using json = nlohmann::json;
 using Point = std::array<double, 2>;
 
 // Numbers in messages: short, and still valid JSON.
-std::string fmt(double v) {
+std::string fmt(double v, int digits = 15) {
   std::ostringstream s;
-  s.precision(15);
+  s.precision(digits);
   s << v;
   return s.str();
+}
+
+// Bounds and other numbers the reader derives, in 6 digits: 1e+09, 0.138155.
+std::string fmt6(double v) {
+  return fmt(v, 6);
 }
 
 // Writes `value` as JSON into `out` until `out` holds more than kMaxExcerpt characters: a value
@@ -582,12 +587,50 @@ bool contains(const std::vector<Point>& outline, const Point& p) {
   return inside;
 }
 
-std::vector<Point> parse_polygon_vertices(const json& j, const Loc& loc) {
+// Node spacings a scene may use [m]: far beyond, the point volumes h^2 and the LME locality
+// gamma / h^2 leave the range of normal doubles.
+constexpr double kMinSpacing = 1e-6, kMaxSpacing = 1e6;
+
+double read_spacing(Obj& o) {
+  const double h = o.positive("spacing");
+  if (!(h >= kMinSpacing && h <= kMaxSpacing))
+    o.at("spacing").fail(fmt(h) + " is out of range; allowed " + fmt6(kMinSpacing) +
+                         " <= spacing <= " + fmt6(kMaxSpacing) + " (m)");
+  return h;
+}
+
+// A coordinate or a size of the body, `value`, shown as `shown`.
+void check_within_precision(double value, const std::string& shown, const Loc& loc,
+                            double spacing) {
+  if (!(std::fabs(value) <= kMaxSpacingsFromOrigin * spacing))
+    loc.fail(shown + " is " + fmt6(std::fabs(value) / spacing) +
+             " spacings from 0 (geometry.spacing = " + fmt(spacing) +
+             "); allowed coordinates and sizes within " + fmt6(kMaxSpacingsFromOrigin) +
+             " spacings (double precision)");
+}
+
+// Every dimension of the body spans at least two spacings (one cell of nodes has no interior).
+void check_two_spacings(double size, const std::string& shown, const Loc& loc, double spacing,
+                        const std::string& what) {
+  if (!(size >= 2.0 * spacing))
+    loc.fail(shown + " is less than 2 spacings (geometry.spacing = " + fmt(spacing) +
+             "); allowed " + what + " >= 2 x spacing = " + fmt(2.0 * spacing));
+}
+
+std::vector<Point> parse_polygon_vertices(const json& j, const Loc& loc, double spacing) {
   if (!j.is_array()) wrong_type(j, loc, "an array of [x, y] vertices");
   std::vector<Point> v;
   for (std::size_t i = 0; i < j.size(); ++i) v.push_back(to_point(j[i], loc / i));
   const std::size_t n = v.size();
   if (n < 3) loc.fail(j, "has " + std::to_string(n) + " vertices; allowed a polygon of at least 3");
+  Point low = v[0], high = low;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      check_within_precision(v[i][k], show(j[i]), loc / i, spacing);
+      low[k] = std::min(low[k], v[i][k]);
+      high[k] = std::max(high[k], v[i][k]);
+    }
+  }
   const double size = extent(v), tol = 1e-9 * size;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t next = (i + 1) % n;
@@ -618,6 +661,11 @@ std::vector<Point> parse_polygon_vertices(const json& j, const Loc& loc) {
     twice_area += v[i][0] * v[(i + 1) % n][1] - v[(i + 1) % n][0] * v[i][1];
   if (std::fabs(twice_area) <= 1e-12 * size * size)
     loc.fail(j, "has zero area; allowed a polygon with positive area");
+  for (std::size_t k = 0; k < 2; ++k)
+    check_two_spacings(
+        high[k] - low[k],
+        show(j) + " spanning " + fmt(high[k] - low[k]) + " m in " + (k == 0 ? "x" : "y"), loc,
+        spacing, k == 0 ? "the polygon's width" : "the polygon's height");
   return v;
 }
 
@@ -636,8 +684,14 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
       g.width = o.positive("width");
       g.height = o.positive("height");
       if (o.find("origin")) g.origin = o.point("origin");
-      g.spacing = o.positive("spacing");
+      g.spacing = read_spacing(o);
       o.finish();
+      for (std::size_t k = 0; k < 2; ++k)
+        check_within_precision(g.origin[k], show(json(g.origin)), o.at("origin"), g.spacing);
+      check_within_precision(g.width, fmt(g.width), o.at("width"), g.spacing);
+      check_within_precision(g.height, fmt(g.height), o.at("height"), g.spacing);
+      check_two_spacings(g.width, fmt(g.width), o.at("width"), g.spacing, "width");
+      check_two_spacings(g.height, fmt(g.height), o.at("height"), g.spacing, "height");
       const double x0 = g.origin[0], y0 = g.origin[1], x1 = x0 + g.width, y1 = y0 + g.height;
       body.known = true;
       body.outline = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
@@ -649,7 +703,8 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
     case GeometrySpec::Type::polygon: {
       Obj o(j, loc, {"type", "vertices", "edge_names", "spacing"}, "for type \"polygon\"");
       o.get("type");
-      g.vertices = parse_polygon_vertices(o.get("vertices"), o.at("vertices"));
+      g.spacing = read_spacing(o);
+      g.vertices = parse_polygon_vertices(o.get("vertices"), o.at("vertices"), g.spacing);
       const std::size_t n = g.vertices.size();
       if (const json* names = o.find("edge_names")) {
         const Loc names_loc = o.at("edge_names");
@@ -671,7 +726,6 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
       } else {
         for (std::size_t i = 0; i < n; ++i) g.edge_names.push_back("edge_" + std::to_string(i));
       }
-      g.spacing = o.positive("spacing");
       o.finish();
       double twice_area = 0.0;
       for (std::size_t i = 0; i < n; ++i)
@@ -700,8 +754,16 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
       g.slope = o.positive("slope");
       g.foundation_thickness = o.positive("foundation_thickness");
       g.foundation_margin = o.positive("foundation_margin");
-      g.spacing = o.positive("spacing");
+      g.spacing = read_spacing(o);
       o.finish();
+      for (const auto& [key, size] : {std::pair<const char*, double>{"height", g.embankment_height},
+                                      {"crest_width", g.crest_width},
+                                      {"foundation_thickness", g.foundation_thickness},
+                                      {"foundation_margin", g.foundation_margin}}) {
+        check_within_precision(size, fmt(size), o.at(key), g.spacing);
+        check_two_spacings(size, fmt(size), o.at(key), g.spacing, key);
+      }
+      check_within_precision(g.slope * g.embankment_height, fmt(g.slope), o.at("slope"), g.spacing);
       // Counter-clockwise from the left end of the base; x = 0 on the axis.
       const double H = g.embankment_height, Hf = g.foundation_thickness;
       const double half_crest = 0.5 * g.crest_width, toe = half_crest + g.slope * H;
@@ -732,7 +794,7 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
         o.at("file").fail(json(file), "not found (looked for " + resolved.string() +
                                           "); allowed a path relative to the scene file");
       g.mesh_file = resolved.string();
-      g.spacing = o.positive("spacing");
+      g.spacing = read_spacing(o);
       o.finish();
       break;
     }

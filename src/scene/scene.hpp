@@ -33,6 +33,10 @@ class SceneError : public std::runtime_error {
       : std::runtime_error(escape_control_characters(message)) {}
 };
 
+// Coordinates and sizes of a body may reach this many node spacings from 0: positions then
+// keep about 1e-7 h of precision (the shape functions fail near 1e15 spacings).
+inline constexpr double kMaxSpacingsFromOrigin = 1e9;
+
 struct GeometrySpec {
   enum class Type { rectangle, polygon, mesh_file, embankment };
   Type type = Type::rectangle;

@@ -38,6 +38,27 @@ json base() {
   })");
 }
 
+// A unit square of 3 x 3 nodes (h = 0.5) with physical lines "bottom" and "top"; `node_5`
+// is the line of the centre node.
+std::string square_msh(const std::string& node_5 = "5 0.5 0.5 0") {
+  return "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n"
+         "$PhysicalNames\n3\n1 1 \"bottom\"\n1 2 \"top\"\n2 3 \"body\"\n$EndPhysicalNames\n"
+         "$Nodes\n9\n1 0 0 0\n2 0.5 0 0\n3 1 0 0\n4 0 0.5 0\n" +
+         node_5 +
+         "\n6 1 0.5 0\n7 0 1 0\n8 0.5 1 0\n9 1 1 0\n$EndNodes\n"
+         "$Elements\n12\n1 1 2 1 1 1 2\n2 1 2 1 1 2 3\n3 1 2 2 2 7 8\n4 1 2 2 2 8 9\n"
+         "5 2 2 3 1 1 2 5\n6 2 2 3 1 1 5 4\n7 2 2 3 1 2 3 6\n8 2 2 3 1 2 6 5\n"
+         "9 2 2 3 1 4 5 8\n10 2 2 3 1 4 8 7\n11 2 2 3 1 5 6 9\n12 2 2 3 1 5 9 8\n$EndElements\n";
+}
+
+// base() on the mesh file `msh` (written into `dir` as body.msh) at the given spacing.
+json on_mesh(const fs::path& dir, const std::string& msh, double spacing) {
+  std::ofstream(dir / "body.msh") << msh;
+  json j = base();
+  j["geometry"] = {{"type", "mesh_file"}, {"file", "body.msh"}, {"spacing", spacing}};
+  return j;
+}
+
 std::string write(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
   return path.string();
@@ -136,6 +157,22 @@ TEST(InputEdges, NumberOverflowNamesTheKeyAndThePlace) {
   expect_exit_2("check " + path, path, "soil.porosity");
 }
 
+// 4. Non-finite node positions gave exit code 1 from the neighbour search.
+TEST(InputEdges, NodePositionsAreFiniteAndWithinPrecision) {
+  EXPECT_TRUE(
+      has(rejection(base(), "geometry.origin", {"geometry.origin=[1e308, 0]"}), "spacings from 0"));
+  EXPECT_TRUE(
+      has(rejection(base(), "geometry.width", {"geometry.width=1e308"}), "spacings from 0"));
+  const fs::path dir = otm::test::scratch_directory();
+  const std::string file = (dir / "s.json").string();
+  const std::string m =
+      rejection(on_mesh(dir, square_msh("5 nan 0.5 0"), 0.5).dump(), "geometry.file", {}, file);
+  EXPECT_TRUE(has(m, "geometry.file: node 5 has x = nan; allowed finite coordinates")) << m;
+  EXPECT_TRUE(has(
+      rejection(on_mesh(dir, square_msh("5 0.5 1e300 0"), 0.5).dump(), "geometry.file", {}, file),
+      "node 5 has y = 1e+300"));
+}
+
 // 7b. A scene or a record that is not a regular file (/dev/zero) was read forever.
 TEST(InputEdges, FilesAreRegularAndBounded) {
   const fs::path dir = otm::test::scratch_directory();
@@ -154,6 +191,34 @@ TEST(InputEdges, FilesAreRegularAndBounded) {
               "prefix: larger than 4096 bytes; allowed a file of at most 4096 bytes");
   }
   EXPECT_EQ(otm::read_input_file(big, 5000, "prefix").size(), 5000u);
+}
+
+// 9. A spacing of 100 m on a 1 m column was accepted (4 nodes, 2 points).
+TEST(InputEdges, EveryBodyDimensionSpansTwoSpacings) {
+  const std::string m = rejection(base(), "geometry.width", {"geometry.spacing=100"});
+  EXPECT_TRUE(has(m,
+                  "geometry.width: 1 is less than 2 spacings (geometry.spacing = 100); "
+                  "allowed width >= 2 x spacing = 200"))
+      << m;
+  rejection(base(), "geometry.height", {"geometry.height=0.15"});
+  EXPECT_NO_THROW(otm::parse_scene(base().dump(), kFile, {"geometry.width=0.2"}));
+  json polygon = base();
+  polygon["geometry"] = {
+      {"type", "polygon"}, {"vertices", {{0, 0}, {4, 0}, {4, 0.3}, {0, 0.3}}}, {"spacing", 0.2}};
+  polygon.erase("boundaries");
+  polygon.erase("loads");
+  EXPECT_TRUE(has(rejection(polygon, "geometry.vertices"), "spanning 0.3 m in y"));
+  json embankment = base();
+  embankment["geometry"] = {{"type", "embankment"},
+                            {"height", 10},
+                            {"crest_width", 1.5},
+                            {"slope", 2},
+                            {"foundation_thickness", 10},
+                            {"foundation_margin", 20},
+                            {"spacing", 1}};
+  embankment.erase("boundaries");
+  embankment.erase("loads");
+  rejection(embankment, "geometry.crest_width");
 }
 
 // 10. Control characters in keys, file names and record lines were echoed raw.
