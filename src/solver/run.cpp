@@ -259,6 +259,31 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
 
 }  // namespace
 
+namespace {
+
+// The shape functions of the initial configuration, computed once on copies before anything
+// is written: a failure there is the input's (an LME locality or a mesh the points cannot be
+// solved on), so a SceneError naming lme.gamma and the geometry rather than a stopped run.
+void check_initial_shape_functions(const Scene& scene, const Model& m) {
+  Points points = m.points;
+  NeighbourSearch search(scene.lme.search == LmeSpec::Search::kd_tree
+                             ? NeighbourSearch::Method::kd_tree
+                             : NeighbourSearch::Method::cell_list,
+                         m.lme.support_radius(), scene.lme.skin * m.lme.support_radius());
+  ShapeTable table;
+  try {
+    compute_shape_table(points, m.nodes, search, m.lme, table);
+  } catch (const LmeFailure& e) {
+    throw SceneError(scene.file + ": lme.gamma: " + format("%.15g", scene.lme.gamma) +
+                     " with geometry.spacing " + format("%.15g", scene.geometry.spacing) + ": " +
+                     e.what() +
+                     "; allowed a gamma and a mesh on which every point has shape functions "
+                     "(a smaller gamma, or a finer or more regular mesh)");
+  }
+}
+
+}  // namespace
+
 Model prepare_model(const Scene& scene, Discretisation* mesh_out) {
   Discretisation mesh = discretise(scene.geometry, scene.file);
   for (std::size_t i = 0; i < scene.output.probes.size(); ++i) {
@@ -281,6 +306,7 @@ Model prepare_model(const Scene& scene, Discretisation* mesh_out) {
     }
   }
   Model m = build_model(scene, mesh);
+  check_initial_shape_functions(scene, m);
   if (mesh_out) *mesh_out = std::move(mesh);
   return m;
 }

@@ -157,6 +157,34 @@ TEST(InputEdges, NumberOverflowNamesTheKeyAndThePlace) {
   expect_exit_2("check " + path, path, "soil.porosity");
 }
 
+// 3. Shape functions failing at set-up gave exit code 1 (check) or 3 (run).
+TEST(InputEdges, ShapeFunctionFailuresAtSetUpAreBadInput) {
+  const fs::path dir = otm::test::scratch_directory();
+  const std::string scene = write(dir / "scene.json", base().dump());
+  const auto gamma = expect_exit_2("check " + scene + " --set lme.gamma=1e6", scene, "lme.gamma");
+  EXPECT_TRUE(has(gamma.output, "allowed 0.138155 <= gamma <= 13.8155 = -ln(tolerance)"))
+      << gamma.output;
+  const fs::path out = dir / "out";
+  expect_exit_2("run " + scene + " --out " + out.string() + " --set lme.gamma=1e6", scene,
+                "lme.gamma");
+  EXPECT_FALSE(fs::exists(out));
+  rejection(base(), "geometry.width", {"geometry.width=1e-300"});
+  rejection(base(), "geometry.origin", {"geometry.origin=[1e20, 0]"});
+  // Within the up-front bounds, but the mesh is coarser than the spacing says: the initial
+  // shape functions fail, and that is reported as input naming gamma and the spacing.
+  const json coarse = on_mesh(dir, square_msh(), 0.1);
+  const std::string mesh_scene = write(dir / "mesh_scene.json", coarse.dump());
+  const std::string m =
+      rejection(coarse.dump(), "lme.gamma: 1.8 with geometry.spacing 0.1", {}, mesh_scene);
+  EXPECT_TRUE(has(m, "LME shape functions failed at material point")) << m;
+  expect_exit_2("check " + mesh_scene, mesh_scene, "lme.gamma");
+  expect_exit_2("run " + mesh_scene + " --out " + out.string(), mesh_scene, "lme.gamma");
+  EXPECT_FALSE(fs::exists(out));
+  // At the spacing of the mesh it runs.
+  EXPECT_NO_THROW(otm::prepare_model(
+      otm::parse_scene(on_mesh(dir, square_msh(), 0.5).dump(), (dir / "s.json").string())));
+}
+
 // 4. Non-finite node positions gave exit code 1 from the neighbour search.
 TEST(InputEdges, NodePositionsAreFiniteAndWithinPrecision) {
   EXPECT_TRUE(
