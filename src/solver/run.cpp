@@ -261,6 +261,18 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
 
 namespace {
 
+// A boundary name of the scene that the mesh (of a mesh file) lacks.
+void require_mesh_boundary(const Scene& scene, const Discretisation& mesh, const std::string& key,
+                           const std::string& name) {
+  if (mesh.boundaries.count(name)) return;
+  std::string names;
+  for (const auto& [known, boundary] : mesh.boundaries)
+    names += (names.empty() ? "\"" : ", \"") + known + "\"";
+  throw SceneError(scene.file + ": " + key + ": \"" + excerpt(name) +
+                   "\" is not a boundary of the mesh; allowed " +
+                   (names.empty() ? std::string("none (the mesh names no boundaries)") : names));
+}
+
 // The shape functions of the initial configuration, computed once on copies before anything
 // is written: a failure there is the input's (an LME locality or a mesh the points cannot be
 // solved on), so a SceneError naming lme.gamma and the geometry rather than a stopped run.
@@ -288,23 +300,21 @@ Model prepare_model(const Scene& scene, Discretisation* mesh_out) {
   Discretisation mesh = discretise(scene.geometry, scene.file);
   for (std::size_t i = 0; i < scene.output.probes.size(); ++i) {
     const ProbeSpec& probe = scene.output.probes[i];
+    const std::string key = "output.probes." + std::to_string(i);
     if (probe.field == "reaction") {
-      if (!mesh.boundaries.count(probe.boundary)) {
-        throw SceneError(scene.file + ": output.probes." + std::to_string(i) + ".boundary: \"" +
-                         probe.boundary + "\" is not a boundary of the mesh");
-      }
+      require_mesh_boundary(scene, mesh, key + ".boundary", probe.boundary);
     } else if (probe.field != "base_acceleration" &&
                !contains(mesh, probe.point[0], probe.point[1])) {
-      throw SceneError(scene.file + ": output.probes." + std::to_string(i) + ".point: [" +
+      throw SceneError(scene.file + ": " + key + ".point: [" +
                        format("%g, %g", probe.point[0], probe.point[1]) +
                        "] lies outside the body; allowed: a point inside the geometry");
     }
   }
-  for (const auto& [name, bc] : scene.boundaries) {
-    if (!mesh.boundaries.count(name)) {
-      throw SceneError(scene.file + ": boundaries." + name + ": not a boundary of the mesh");
-    }
-  }
+  for (const auto& [name, bc] : scene.boundaries)
+    require_mesh_boundary(scene, mesh, "boundaries." + name, name);
+  for (std::size_t i = 0; i < scene.loads.size(); ++i)
+    require_mesh_boundary(scene, mesh, "loads." + std::to_string(i) + ".boundary",
+                          scene.loads[i].boundary);
   Model m = build_model(scene, mesh);
   check_initial_shape_functions(scene, m);
   if (mesh_out) *mesh_out = std::move(mesh);

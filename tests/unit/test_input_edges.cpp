@@ -201,6 +201,17 @@ TEST(InputEdges, NodePositionsAreFiniteAndWithinPrecision) {
       "node 5 has y = 1e+300"));
 }
 
+// 5. A load on a boundary a mesh file lacks gave exit code 1 ("map::at").
+TEST(InputEdges, LoadBoundaryOfAMeshFileIsChecked) {
+  const fs::path dir = otm::test::scratch_directory();
+  json j = on_mesh(dir, square_msh(), 0.5);
+  j["loads"][0]["boundary"] = "crest";
+  const std::string path = write(dir / "load.json", j.dump());
+  const auto o = expect_exit_2("check " + path, path, "loads.0.boundary");
+  EXPECT_TRUE(has(o.output, "\"crest\" is not a boundary of the mesh; allowed \"bottom\", \"top\""))
+      << o.output;
+}
+
 // 7b. A scene or a record that is not a regular file (/dev/zero) was read forever.
 TEST(InputEdges, FilesAreRegularAndBounded) {
   const fs::path dir = otm::test::scratch_directory();
