@@ -1139,6 +1139,10 @@ TimeSpec parse_time(const json& j, const Loc& loc) {
     o.at("cfl").fail(fmt(t.cfl) + " is out of range; allowed 0 < cfl <= 2");
   t.dt = o.optional_number("dt");
   if (t.dt) check_positive(*t.dt, o.at("dt"));
+  if (t.dt && !(t.end / *t.dt <= kMaxSteps))
+    o.at("dt").fail(fmt(*t.dt) + " gives " + fmt6(t.end / *t.dt) +
+                    " steps to time.end = " + fmt(t.end) + " s; allowed dt >= time.end / " +
+                    fmt6(kMaxSteps) + " (at most " + fmt6(kMaxSteps) + " steps)");
   t.max_steps = o.optional_integer("max_steps", 1);
   if (const auto every = o.optional_integer("critical_dt_every", 1)) {
     if (*every > INT_MAX) o.at("critical_dt_every").fail(std::to_string(*every) + " is too large");
@@ -1251,10 +1255,22 @@ ProbeSpec parse_probe(const json& j, const Loc& loc, const Body& body) {
   return p;
 }
 
+// Frames a run may write with output.interval: each costs a VTU file pair, and an interval
+// below the precision of the time would stall the frame clock.
+constexpr double kMaxFrames = 1e5;
+
+void check_frame_count(double interval, const Loc& loc, double end_time) {
+  if (!(end_time / interval <= kMaxFrames))
+    loc.fail(fmt(interval) + " gives " + fmt6(end_time / interval) + " frames over time.end = " +
+             fmt(end_time) + " s; allowed interval >= time.end / " + fmt6(kMaxFrames) + " = " +
+             fmt6(end_time / kMaxFrames) + " (at most " + fmt6(kMaxFrames) + " frames)");
+}
+
 OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double end_time) {
   OutputSpec out;
   if (j == nullptr) {
     out.interval = end_time / 50.0;
+    check_frame_count(out.interval, loc / "interval", end_time);
     return out;
   }
   Obj o(*j, loc, {"every", "interval", "vtu", "probe_every", "probes"});
@@ -1268,6 +1284,7 @@ OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double 
   if (interval) check_positive(*interval, o.at("interval"));
   out.every = every.value_or(0);
   out.interval = every ? 0.0 : interval.value_or(end_time / 50.0);
+  if (!every) check_frame_count(out.interval, o.at("interval"), end_time);
   if (const json* v = o.find("vtu")) out.vtu = to_bool(*v, o.at("vtu"));
   out.probe_every = o.optional_integer("probe_every", 1).value_or(out.probe_every);
   if (const json* probes = o.find("probes")) {

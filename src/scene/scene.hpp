@@ -113,6 +113,10 @@ struct BaseAccelerationSpec {
   TimeFunction time_function;
 };
 
+// Steps a run may take to time.end: the time accumulates step by step, and far more steps
+// stop advancing it in double precision (t + dt == t).
+inline constexpr double kMaxSteps = 1e12;
+
 struct TimeSpec {
   double end = 0.0;          // [s]
   double cfl = 0.5;          // dt = cfl * dt_critical

@@ -566,6 +566,11 @@ std::string check_report(const Scene& scene) {
   CriticalTimeStep critical;
   const double dt_crit = critical.estimate(m, kFirstPowerIterations);
   const double dt = scene.time.dt ? *scene.time.dt : scene.time.cfl * dt_crit;
+  if (!(scene.time.end / dt <= kMaxSteps))
+    throw SceneError(scene.file + ": time.end: " +
+                     format("%.15g s is %g steps of %g s (time.cfl x critical dt); allowed at "
+                            "most %g steps",
+                            scene.time.end, scene.time.end / dt, dt, kMaxSteps));
   std::ostringstream out;
   auto line = [&](const char* label, double value, const char* unit) {
     char buffer[256];

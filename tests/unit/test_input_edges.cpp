@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -210,6 +211,26 @@ TEST(InputEdges, LoadBoundaryOfAMeshFileIsChecked) {
   const auto o = expect_exit_2("check " + path, path, "loads.0.boundary");
   EXPECT_TRUE(has(o.output, "\"crest\" is not a boundary of the mesh; allowed \"bottom\", \"top\""))
       << o.output;
+}
+
+// 6. output.interval = 1e-18 hung after the first frame.
+TEST(InputEdges, FrameCountIsBounded) {
+  const std::string m = rejection(base(), "output.interval", {"output.interval=1e-18"});
+  EXPECT_TRUE(has(m,
+                  "gives 1e+18 frames over time.end = 1 s; allowed interval >= time.end / "
+                  "100000 = 1e-05"))
+      << m;
+  EXPECT_NO_THROW(otm::parse_scene(base().dump(), kFile, {"output.interval=1e-5"}));
+  // The default, time.end / 50, underflows to 0 for a time.end of 5e-324.
+  rejection(base(), "output.interval", {"time.end=5e-324"});
+  EXPECT_TRUE(has(rejection(base(), "time.dt", {"time.dt=1e-15"}), "at most 1e+12 steps"));
+  const fs::path dir = otm::test::scratch_directory();
+  const std::string scene = write(dir / "scene.json", base().dump());
+  const auto start = std::chrono::steady_clock::now();
+  expect_exit_2(
+      "run " + scene + " --out " + (dir / "out").string() + " --set output.interval=1e-18", scene,
+      "output.interval");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
 }
 
 // 7b. A scene or a record that is not a regular file (/dev/zero) was read forever.
