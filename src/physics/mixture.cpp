@@ -35,10 +35,12 @@ Derived derive(const Scene& scene) {
   const double rw = w.density, mn = w.density / s.porosity;
   const double a = rho * mn - rw * rw;  // det M
   const double b = -((D + Q) * mn + Q * rho - 2.0 * Q * rw);
-  const double c = (D + Q) * Q - Q * Q;  // det A
+  const double c = D * Q;  // det A = (D + Q) Q - Q^2, without the cancellation
   const double root = std::sqrt(b * b - 4.0 * a * c);
   d.biot_fast_speed = std::sqrt((-b + root) / (2.0 * a));
-  d.biot_slow_speed = std::sqrt((-b - root) / (2.0 * a));
+  // The squared speeds multiply to c / a: the slow one from that product, free of the
+  // cancellation in -b - root when D << Q (a soft skeleton gave nan).
+  d.biot_slow_speed = std::sqrt(c / a) / d.biot_fast_speed;
 
   const double gamma_w = w.density * kStandardGravity;
   d.consolidation_coefficient = (w.permeability / gamma_w) / (1.0 / D + 1.0 / Q);

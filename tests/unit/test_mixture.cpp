@@ -45,6 +45,17 @@ TEST(Mixture, ZienkiewiczMaterialWaveSpeeds) {
   EXPECT_NEAR(d.biot_slow_speed, 454.5, 0.1);
 }
 
+TEST(Mixture, SlowWaveOfASoftSkeletonIsFinite) {
+  // D / Q = 3e-17: the slow wave tends to sqrt(D / (rho_w / n + rho - 2 rho_w)) (the roots of
+  // det(A - c^2 M) = 0 as D -> 0); -b - root cancels to nothing in double precision there.
+  const Scene s = material(1e-7, 1e-7, 0.4, 2700, 2e9, 1e-4);
+  const Derived d = derive(s);
+  const double rho = 0.4 * 1000 + 0.6 * 2700;
+  const double D = d.constrained_modulus;
+  const double expected = std::sqrt(D / (1000 / 0.4 + rho - 2 * 1000));
+  EXPECT_NEAR(d.biot_slow_speed / expected, 1.0, 1e-9);
+}
+
 namespace {
 // SDOF relative flow (rho_w/n) wddot + c wdot = 0 with the drag at wdot_pred + g dt wddot
 // (the per-node solve of §6.4 with the solid fixed). Returns |wdot_N| / |wdot_0|.
