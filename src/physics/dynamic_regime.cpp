@@ -42,20 +42,23 @@ LoadingRate loading_rate(const Scene& scene) {
   LoadingRate rate;
   auto consider = [&](const TimeFunction& f, const std::string& where) {
     double omega = 0.0;
-    std::string kind;
+    std::string kind, key = where + ".time_function";
     switch (f.type) {
       case TimeFunction::Type::harmonic:
         omega = 2.0 * kPi * f.frequency;
         kind = "harmonic, omega = 2 pi f";
+        key += ".frequency";
         break;
       case TimeFunction::Type::ramp:
       case TimeFunction::Type::half_cosine:
         omega = 1.0 / f.duration;
         kind = "ramp, omega = 1 / duration";
+        key += ".duration";
         break;
       case TimeFunction::Type::constant:
         omega = 1.0 / scene.time.end;
         kind = "step, omega = 1 / time.end";
+        key = "time.end";
         break;
       case TimeFunction::Type::record: {
         double step = scene.time.end;  // the samples' Nyquist angular frequency pi / dt_min
@@ -63,10 +66,11 @@ LoadingRate loading_rate(const Scene& scene) {
           step = std::min(step, f.times[k] - f.times[k - 1]);
         omega = kPi / step;
         kind = "record, omega = pi / smallest sample interval";
+        key += ".file";
         break;
       }
     }
-    if (omega > rate.omega) rate = {omega, where + " (" + kind + ")"};
+    if (omega > rate.omega) rate = {omega, where + " (" + kind + ")", key};
   };
   for (std::size_t i = 0; i < scene.loads.size(); ++i)
     consider(scene.loads[i].time_function, "loads." + std::to_string(i));
@@ -78,7 +82,8 @@ LoadingRate loading_rate(const Scene& scene) {
   }
   if (scene.base_acceleration)
     consider(scene.base_acceleration->time_function, "base_acceleration");
-  if (rate.omega == 0.0) rate = {1.0 / scene.time.end, "no load (omega = 1 / time.end)"};
+  if (rate.omega == 0.0)
+    rate = {1.0 / scene.time.end, "no load (omega = 1 / time.end)", "time.end"};
   return rate;
 }
 

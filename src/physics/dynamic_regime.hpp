@@ -35,6 +35,7 @@ const char* zone_name(ZienkiewiczZone zone);
 struct LoadingRate {
   double omega = 0.0;
   std::string source;
+  std::string key;  // the scene key that sets omega, for messages
 };
 LoadingRate loading_rate(const Scene& scene);
 

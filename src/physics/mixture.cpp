@@ -1,6 +1,9 @@
 #include "physics/mixture.hpp"
 
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace otm {
 
@@ -47,6 +50,97 @@ Derived derive(const Scene& scene) {
   d.drag = drag_coefficient(w.density, w.permeability);
   d.drag_rate = kStandardGravity / (w.permeability * (1.0 / s.porosity - w.density / rho));
   return d;
+}
+
+namespace {
+
+struct Quantity {
+  const char* name;
+  double (*of)(const Derived&);
+  const char* unit;
+};
+
+// One input of derive(): its key, its value as shown, and a typical value to try instead.
+struct Input {
+  const char* key;
+  bool water;  // a key of the "water" block
+  std::string (*shown)(const Scene&);
+  void (*set_typical)(Scene&);
+};
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(15);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+void check_derived(const Scene& scene) {
+  static const Quantity kSkeleton[] = {
+      {"bulk modulus K", [](const Derived& d) { return d.bulk_modulus; }, "Pa"},
+      {"constrained modulus D", [](const Derived& d) { return d.constrained_modulus; }, "Pa"},
+      {"density", [](const Derived& d) { return d.mixture_density; }, "kg/m^3"},
+      {"P-wave speed", [](const Derived& d) { return d.undrained_wave_speed; }, "m/s"},
+      {"shear wave speed", [](const Derived& d) { return d.shear_wave_speed; }, "m/s"}};
+  static const Quantity kMixture[] = {
+      {"storage modulus Q", [](const Derived& d) { return d.storage_modulus; }, "Pa"},
+      {"undrained modulus D + Q", [](const Derived& d) { return d.undrained_modulus; }, "Pa"},
+      {"Biot fast wave speed", [](const Derived& d) { return d.biot_fast_speed; }, "m/s"},
+      {"Biot slow wave speed", [](const Derived& d) { return d.biot_slow_speed; }, "m/s"},
+      {"consolidation coefficient c_v",
+       [](const Derived& d) { return d.consolidation_coefficient; }, "m^2/s"},
+      {"drag coefficient rho_w g / k", [](const Derived& d) { return d.drag; }, "Pa s/m^2"},
+      {"drag rate alpha", [](const Derived& d) { return d.drag_rate; }, "1/s"},
+      {"explicit drag limit 2 / alpha", [](const Derived& d) { return 2.0 / d.drag_rate; }, "s"}};
+  static const Input kInputs[] = {
+      {"soil.porosity", false, [](const Scene& s) { return number(s.soil.porosity); },
+       [](Scene& s) { s.soil.porosity = 0.4; }},
+      {"soil.solid_density", false, [](const Scene& s) { return number(s.soil.solid_density); },
+       [](Scene& s) { s.soil.solid_density = 2650.0; }},
+      {"water.density", true, [](const Scene& s) { return number(s.water.density); },
+       [](Scene& s) { s.water.density = 1000.0; }},
+      {"water.bulk_modulus", true, [](const Scene& s) { return number(s.water.bulk_modulus); },
+       [](Scene& s) { s.water.bulk_modulus = 2.2e9; }},
+      {"water.permeability", true, [](const Scene& s) { return number(s.water.permeability); },
+       [](Scene& s) { s.water.permeability = 1e-5; }},
+      {"soil.grain_bulk_modulus", false,
+       [](const Scene& s) { return number(s.soil.grain_bulk_modulus); },
+       [](Scene& s) { s.soil.grain_bulk_modulus = 3.6e10; }},
+      {"soil", false,
+       [](const Scene& s) {
+         return "{lame_lambda: " + number(s.soil.lame_lambda) +
+                ", shear_modulus: " + number(s.soil.shear_modulus) + "}";
+       },
+       [](Scene& s) { s.soil.lame_lambda = s.soil.shear_modulus = 1e7; }}};
+
+  // derive() reads only these parts of a scene.
+  Scene materials;
+  materials.soil = scene.soil;
+  materials.water = scene.water;
+  materials.has_water = scene.has_water;
+  const auto acceptable = [](double v) { return std::isfinite(v) && v > 0.0; };
+  const Derived d = derive(materials);
+  std::vector<const Quantity*> quantities;
+  for (const Quantity& q : kSkeleton) quantities.push_back(&q);
+  if (scene.has_water)
+    for (const Quantity& q : kMixture) quantities.push_back(&q);
+  for (const Quantity* q : quantities) {
+    const double value = q->of(d);
+    if (acceptable(value)) continue;
+    const std::string gives = " gives the " + std::string(q->name) + " = " + number(value) + " " +
+                              q->unit + "; allowed values for which it is finite and > 0";
+    for (const Input& input : kInputs) {
+      if (input.water && !scene.has_water) continue;
+      Scene trial = materials;
+      input.set_typical(trial);
+      if (acceptable(q->of(derive(trial))))
+        throw SceneError(scene.file + ": " + input.key + ": " + input.shown(scene) + gives);
+    }
+    throw SceneError(scene.file + ": " + (scene.has_water ? "water" : "soil") + ": " +
+                     "the material constants" + gives);
+  }
 }
 
 }  // namespace otm

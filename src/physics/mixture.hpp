@@ -45,4 +45,11 @@ struct Derived {
 // the P-wave speeds are the drained one sqrt(D / rho).
 Derived derive(const Scene& scene);
 
+// Throws SceneError "<file>: <key>: <value> gives <quantity> = <x>; allowed ..." when a
+// quantity of derive() (each one `otmsoil check` prints) is not finite or not positive. The
+// key named is the first input whose replacement by a typical value makes the quantity
+// finite and positive: soil.porosity 5e-324 makes rho_w / n, and with it the Biot waves,
+// infinite; water.density 1e308 the drag.
+void check_derived(const Scene& scene);
+
 }  // namespace otm

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <utility>
 
+#include "physics/mixture.hpp"
 #include "scene/accelerogram.hpp"
 #include "scene/input_file.hpp"
 
@@ -927,6 +928,19 @@ void parse_elastic_constants(Obj& o, SoilSpec& s) {
     mu = *G;
     lam = *lambda;
   }
+  // Constants so small that lambda and G both underflow to 0 (5e-324) determine no material.
+  if (lam == 0.0 && mu == 0.0) {
+    std::size_t smallest = kKeys.size();
+    for (std::size_t i = 0; i < kKeys.size(); ++i)
+      if (i != 1 && *slots[i] &&
+          (smallest == kKeys.size() || std::fabs(**slots[i]) < std::fabs(**slots[smallest])))
+        smallest = i;
+    o.at(kKeys[smallest])
+        .fail(fmt(**slots[smallest]) +
+              " is too small: lame_lambda and shear_modulus both come out as 0 (below the "
+              "smallest double); allowed a " +
+              kKeys[smallest] + " for which shear_modulus > 0");
+  }
   // E, nu, K and G are checked where given; for the derived constants check the implied ones.
   const double implied_nu = lam / (2.0 * (lam + mu));
   if (!(implied_nu > -1.0 && implied_nu < 0.5))
@@ -1392,6 +1406,7 @@ Scene build_scene(const json& root, const std::string& file) {
   if (const json* v = o.find("solver")) s.solver = parse_solver(*v, o.at("solver"));
   s.output = parse_output(o.find("output"), o.at("output"), body, s.time.end);
   o.finish();
+  check_derived(s);
   return s;
 }
 

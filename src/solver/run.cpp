@@ -546,6 +546,11 @@ std::string dynamic_regime_report(const Scene& scene, const Derived& d, double d
   }
   line("H", drainage_length, "m");
   const DynamicRegime r = dynamic_regime(d, scene.water, rate.omega, drainage_length);
+  if (!(rate.omega > 0.0 && std::isfinite(rate.omega) && std::isfinite(r.pi1) &&
+        std::isfinite(r.pi2) && std::isfinite(r.pi1 * r.pi2)))
+    throw SceneError(scene.file + ": " + rate.key + ": gives omega = " +
+                     format("%g rad/s, Pi1 = %g, Pi2 = %g", rate.omega, r.pi1, r.pi2) +
+                     "; allowed a loading rate for which omega, Pi1 and Pi2 are finite");
   line("Pi1 = k rho V_c^2 / (rho_w g omega H^2)", r.pi1, "");
   line("Pi2 = omega^2 H^2 / V_c^2", r.pi2, "");
   line("Pi1 Pi2", r.pi1 * r.pi2, "");
@@ -565,6 +570,10 @@ std::string check_report(const Scene& scene) {
   initialise(m);
   CriticalTimeStep critical;
   const double dt_crit = critical.estimate(m, kFirstPowerIterations);
+  if (!(dt_crit > 0.0 && std::isfinite(dt_crit)))
+    throw SceneError(scene.file + ": geometry: " + format("%g", dt_crit) +
+                     " s is the critical time step of the power iteration; allowed a scene "
+                     "whose critical time step is finite and > 0");
   const double dt = scene.time.dt ? *scene.time.dt : scene.time.cfl * dt_crit;
   if (!(scene.time.end / dt <= kMaxSteps))
     throw SceneError(scene.file + ": time.end: " +

@@ -253,6 +253,29 @@ TEST(InputEdges, FilesAreRegularAndBounded) {
   EXPECT_EQ(otm::read_input_file(big, 5000, "prefix").size(), 5000u);
 }
 
+// 8. `check` printed nan and a critical dt of 0 with exit code 0.
+TEST(InputEdges, NonFiniteDerivedQuantitiesNameTheirKey) {
+  const fs::path dir = otm::test::scratch_directory();
+  const std::string scene = write(dir / "scene.json", base().dump());
+  for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
+           {"soil.porosity=5e-324", "soil.porosity: 4.94065645841247e-324 gives the"},
+           {"water.density=1e308", "water.density: 1e+308 gives the"},
+           {"water.permeability=5e-324", "water.permeability"},
+           {"water.bulk_modulus=5e-324", "water.bulk_modulus"},
+           {"soil.solid_density=5e-324", "soil.solid_density"}}) {
+    const auto o = expect_exit_2("check " + scene + " --set " + set, scene, key);
+    EXPECT_TRUE(has(o.output, "; allowed values for which it is finite and > 0")) << o.output;
+  }
+  // A ramp of 5e-324 s: omega, and Pi1 and Pi2 with it, are not finite.
+  expect_exit_2("check " + scene +
+                    " --set 'loads.0.time_function={\"type\": \"ramp\", \"duration\": 5e-324}'",
+                scene, "loads.0.time_function.duration: gives omega = inf");
+  // A valid scene prints no nan or inf.
+  const auto good = otm::test::run_otmsoil("check " + scene);
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  EXPECT_FALSE(has(good.output, "nan") || has(good.output, "inf")) << good.output;
+}
+
 // 9. A spacing of 100 m on a 1 m column was accepted (4 nodes, 2 points).
 TEST(InputEdges, EveryBodyDimensionSpansTwoSpacings) {
   const std::string m = rejection(base(), "geometry.width", {"geometry.spacing=100"});
