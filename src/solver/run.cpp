@@ -21,6 +21,7 @@
 #include "solver/energy.hpp"
 #include "solver/explicit_step.hpp"
 #include "solver/geostatic.hpp"
+#include "solver/memory_estimate.hpp"
 
 namespace otm {
 
@@ -297,7 +298,15 @@ void check_initial_shape_functions(const Scene& scene, const Model& m) {
 }  // namespace
 
 Model prepare_model(const Scene& scene, Discretisation* mesh_out) {
+  const MemoryLimit limit = memory_limit();
+  const bool mesh_file = scene.geometry.type == GeometrySpec::Type::mesh_file;
+  if (!mesh_file) check_memory(scene, estimate_memory(scene), limit);
   Discretisation mesh = discretise(scene.geometry, scene.file);
+  if (mesh_file)
+    check_memory(scene,
+                 estimate_memory(scene, static_cast<double>(mesh.node_x.size()),
+                                 static_cast<double>(mesh.point_x.size())),
+                 limit);
   for (std::size_t i = 0; i < scene.output.probes.size(); ++i) {
     const ProbeSpec& probe = scene.output.probes[i];
     const std::string key = "output.probes." + std::to_string(i);

@@ -2,6 +2,7 @@
 // code 2 on the command line) with one line naming the file and the key, never in a crash, a
 // hang, an out-of-memory, exit code 1 or 3, or a `check` report with nan in it.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +16,7 @@
 #include "../support/scratch_directory.hpp"
 #include "scene/input_file.hpp"
 #include "scene/scene.hpp"
+#include "solver/memory_estimate.hpp"
 #include "solver/run.hpp"
 
 using nlohmann::json;
@@ -231,6 +233,35 @@ TEST(InputEdges, FrameCountIsBounded) {
       "run " + scene + " --out " + (dir / "out").string() + " --set output.interval=1e-18", scene,
       "output.interval");
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+}
+
+// 7a. A tiny spacing allocated gigabytes before bad_alloc.
+TEST(InputEdges, MemoryIsEstimatedBeforeMeshing) {
+  const otm::Scene scene = otm::parse_scene(base().dump(), kFile, {"geometry.spacing=1e-4"});
+  const otm::MemoryEstimate e = otm::estimate_memory(scene);
+  EXPECT_NEAR(e.nodes, 10001.0 * 20001.0, 1.0);
+  try {
+    otm::check_memory(scene, e, {1e11, "a test limit"});
+    ADD_FAILURE() << "2e8 nodes accepted within 100 GB";
+  } catch (const SceneError& error) {
+    const std::string m = error.what();
+    expect_one_line_naming(m, kFile, "geometry.spacing: 0.0001 gives about 2e+08 nodes");
+    EXPECT_TRUE(has(m, "GB; allowed at most 100 GB (a test limit)")) << m;
+  }
+  // The estimate of the 1 m x 2 m column at h = 0.1 (231 nodes) fits in 100 MB, not in 50 MB.
+  const otm::Scene small = otm::parse_scene(base().dump(), kFile);
+  EXPECT_NO_THROW(otm::check_memory(small, otm::estimate_memory(small), {1e8, "100 MB"}));
+  EXPECT_THROW(otm::check_memory(small, otm::estimate_memory(small), {5e7, "50 MB"}), SceneError);
+  // The limit can be injected through the environment; prepare_model uses it.
+  ASSERT_EQ(setenv("OTMSOIL_MEMORY_LIMIT", "5e7", 1), 0);
+  EXPECT_EQ(otm::memory_limit().source, "OTMSOIL_MEMORY_LIMIT");
+  EXPECT_TRUE(has(rejection(base(), "geometry.spacing"), "(OTMSOIL_MEMORY_LIMIT)"));
+  ASSERT_EQ(setenv("OTMSOIL_MEMORY_LIMIT", "lots", 1), 0);
+  EXPECT_THROW(otm::memory_limit(), SceneError);
+  ASSERT_EQ(unsetenv("OTMSOIL_MEMORY_LIMIT"), 0);
+  EXPECT_GT(otm::memory_limit().bytes, 1e8);
+  // Without a limit given, 2e8 nodes do not fit this machine either: refused, not allocated.
+  rejection(base(), "geometry.spacing", {"geometry.spacing=1e-4"});
 }
 
 // 7b. A scene or a record that is not a regular file (/dev/zero) was read forever.
