@@ -27,6 +27,8 @@ void usage(std::FILE* to) {
       to);
 }
 
+constexpr long kMaxThreads = 1024;
+
 struct CommandLine {
   std::string command, scene, out;
   int threads = 0;
@@ -55,8 +57,9 @@ CommandLine parse(int argc, char** argv) {
       const std::string v = value();
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);
-      if (*end != '\0' || n < 1 || n > 1024) {
-        throw otm::SceneError("otmsoil: --threads: \"" + v + "\"; allowed: an integer >= 1");
+      if (v.empty() || *end != '\0' || n < 1 || n > kMaxThreads) {
+        throw otm::SceneError("otmsoil: --threads: \"" + otm::excerpt(v) +
+                              "\"; allowed: an integer from 1 to " + std::to_string(kMaxThreads));
       }
       c.threads = static_cast<int>(n);
     } else if (arg == "--set") {

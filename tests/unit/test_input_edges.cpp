@@ -358,3 +358,25 @@ TEST(InputEdges, ControlCharactersAreEscaped) {
   EXPECT_EQ(otm::escape_control_characters(std::string("a\tb\rc\x7f\0d", 8)),
             "a\\tb\\rc\\x7f\\x00d");
 }
+
+// 11. Messages that named the wrong problem.
+TEST(InputEdges, MessagesSayWhatIsWrong) {
+  const fs::path dir = otm::test::scratch_directory();
+  const std::string scene = write(dir / "scene.json", base().dump());
+  const auto threads = expect_exit_2("run " + scene + " --threads 10000", "otmsoil", "--threads");
+  EXPECT_TRUE(has(threads.output, "allowed: an integer from 1 to 1024")) << threads.output;
+  // A huge polygon: its size against the spacing, not "vertices 0 and 1 coincide".
+  json polygon = base();
+  polygon["geometry"] = {{"type", "polygon"},
+                         {"vertices", {{0, 0}, {1e300, 0}, {1e300, 1e300}, {0, 1e300}}},
+                         {"spacing", 0.1}};
+  polygon.erase("boundaries");
+  polygon.erase("loads");
+  const std::string huge = rejection(polygon, "geometry.vertices.1");
+  EXPECT_TRUE(has(huge, "spacings from 0 (geometry.spacing = 0.1)")) << huge;
+  EXPECT_FALSE(has(huge, "coincide")) << huge;
+  const std::string modulus =
+      rejection(base(), "soil.young_modulus", {"soil.young_modulus=5e-324"});
+  EXPECT_TRUE(has(modulus, "is too small")) << modulus;
+  EXPECT_FALSE(has(modulus, "nan")) << modulus;
+}
