@@ -845,15 +845,19 @@ TimeFunction parse_time_function(const json& j, const Loc& loc) {
     }
     case T::record: {
       // A recorded history (accelerogram), read now; path relative to the scene file.
-      Obj o(j, loc, {"type", "file"}, variant);
+      static const EnumTable<RecordFormat> kFormats = {{"two_column", RecordFormat::two_column},
+                                                       {"peer_at2", RecordFormat::peer_at2}};
+      Obj o(j, loc, {"type", "file", "format"}, variant);
       o.get("type");
       const std::string file = o.str("file");
-      if (file.empty()) o.at("file").fail("\"\" is empty; allowed a path to a two-column file");
+      if (file.empty()) o.at("file").fail("\"\" is empty; allowed a path to a record file");
+      const RecordFormat format = o.enumeration_or("format", kFormats, record_format_of(file));
       std::filesystem::path resolved(file);
       if (resolved.is_relative())
         resolved = std::filesystem::path(loc.file()).parent_path() / resolved;
       o.finish();
-      f = read_record(resolved.lexically_normal().string(), loc.file(), o.at("file").path());
+      f = read_record(resolved.lexically_normal().string(), loc.file(), o.at("file").path(),
+                      format);
       break;
     }
   }

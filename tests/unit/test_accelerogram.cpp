@@ -7,6 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../support/scratch_directory.hpp"
 #include "scene/accelerogram.hpp"
@@ -147,4 +149,74 @@ TEST(Accelerogram, ErrorsNameFileAndLine) {
   j["base_acceleration"]["time_function"]["file"] = "";
   m = error_of(j.dump(), scene);
   EXPECT_TRUE(has(m, key + ": \"\" is empty")) << m;
+}
+
+// A PEER NGA .AT2 record in the NGA-West2 header form (NPTS=, DT=), five values a line.
+std::string at2(const std::string& header, const std::string& data) {
+  return "PEER NGA STRONG MOTION DATABASE RECORD\n"
+         "IMPERIAL VALLEY 10/15/79 2316, EL CENTRO ARRAY #6, 230\n"
+         "ACCELERATION TIME HISTORY IN UNITS OF G\n" +
+         header + "\n" + data;
+}
+
+TEST(Accelerogram, ReadsPeerAt2RecordsInG) {
+  const fs::path dir = otm::test::scratch_directory();
+  const std::string data =
+      "  .1000000E-01 -.2000000E-01  .3000000E+00  0.0000000E+00 -.5000000E-01\n"
+      "  .6000000E-01  .7000000E-01\n";
+  write(dir / "west2.AT2", at2("NPTS=    7, DT=   .0050 SEC", data));
+  write(dir / "west1.at2", at2("    7    0.00500    NPTS, DT", data));
+  write(dir / "named.txt", at2("NPTS=    7, DT=   .0050 SEC", data));
+  const double g = 9.81;
+  const double expected[] = {0.01, -0.02, 0.3, 0.0, -0.05, 0.06, 0.07};
+  for (const std::string file : {"west2.AT2", "west1.at2", "named.txt"}) {
+    SCOPED_TRACE(file);
+    json j = json::parse(scene_with_record(file));
+    if (file == "named.txt") j["base_acceleration"]["time_function"]["format"] = "peer_at2";
+    const otm::Scene scene = otm::parse_scene(j.dump(), (dir / "scene.json").string());
+    const TimeFunction& f = scene.base_acceleration->time_function;
+    ASSERT_EQ(f.times.size(), 7u);
+    for (std::size_t i = 0; i < 7; ++i) {
+      EXPECT_DOUBLE_EQ(f.times[i], static_cast<double>(i) * 0.005);
+      EXPECT_DOUBLE_EQ(f.values[i], expected[i] * g);  // m/s^2
+    }
+    EXPECT_NEAR(f(0.0075), 0.5 * (-0.02 + 0.3) * g, 1e-12);  // halfway between samples 1 and 2
+  }
+  // Without the format key a .txt file is two columns: the header is not a number.
+  EXPECT_TRUE(has(error_of(scene_with_record("named.txt"), (dir / "scene.json").string()),
+                  "named.txt line 1: 6 fields; expected two columns"));
+  json j = json::parse(scene_with_record("west2.AT2"));
+  j["base_acceleration"]["time_function"]["format"] = "at2";
+  EXPECT_TRUE(has(error_of(j.dump(), (dir / "scene.json").string()),
+                  "base_acceleration.time_function.format: \"at2\" is not a known format; "
+                  "allowed \"two_column\", \"peer_at2\""));
+}
+
+TEST(Accelerogram, BadPeerAt2HeadersNameFileAndLine) {
+  const fs::path dir = otm::test::scratch_directory();
+  const std::string scene = (dir / "scene.json").string();
+  const std::string key = "base_acceleration.time_function.file";
+  const std::string data = ".1 .2 .3\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"PEER NGA STRONG MOTION DATABASE RECORD\nTITLE\n", "a.AT2: 2 lines; a PEER .AT2 record"},
+      {at2("POINTS= 3, STEP= .01", data),
+       "b.AT2 line 4: \"POINTS= 3, STEP= .01\" is not a PEER NPTS/DT header"},
+      {at2("NPTS=  3, DT=  0 SEC", data), "c.AT2 line 4: DT = \"0\" is not a time step"},
+      {at2("NPTS=  1, DT=  .01 SEC", data), "d.AT2 line 4: NPTS = \"1\" is out of range"},
+      {at2("NPTS=  9999999999, DT=  .01 SEC", data), "e.AT2 line 4: NPTS = \"9999999999\""},
+      {at2("NPTS=  4, DT=  .01 SEC", data), "f.AT2: 3 accelerations; line 4 says NPTS = 4"},
+      {at2("NPTS=  2, DT=  .01 SEC", data), "g.AT2 line 5: more values than NPTS = 2"},
+      {at2("NPTS=  3, DT=  .01 SEC", ".1 x .3\n"), "h.AT2 line 5: value \"x\" is not a finite"},
+      {"A\nB\nVELOCITY TIME HISTORY IN UNITS OF CM/SEC\nNPTS=  3, DT=  .01 SEC\n" + data,
+       "i.AT2 line 3: \"VELOCITY TIME HISTORY IN UNITS OF CM/SEC\" does not give the units"}};
+  char name = 'a';
+  for (const auto& [text, expected] : cases) {
+    const std::string file = std::string(1, name++) + ".AT2";
+    SCOPED_TRACE(file);
+    write(dir / file, text);
+    const std::string m = error_of(scene_with_record(file), scene);
+    EXPECT_TRUE(has(m, scene + ": " + key + ": " + (dir / "").string())) << m;
+    EXPECT_TRUE(has(m, expected)) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
 }
