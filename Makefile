@@ -2,7 +2,8 @@
 # the missing Debian packages first (scripts/install_deps.sh, idempotent).
 #
 #   make            build (Release; -O3 -march=native locally, portable and -Werror in CI)
-#   make run        run the default scene, the seismic embankment (SCENE=input/xyz.json for another)
+#   make run        build otmsoil only and run the default scene, the seismic embankment
+#                   (SCENE=input/xyz.json for another)
 #   make test       all tests (unit + coarse physics), via ctest
 #   make bench      Google Benchmark figures (ns per point-step, per phase, 1 and 2 threads)
 #   make scaling    the SCENE on 1 and 2 threads: wall time,
@@ -36,7 +37,8 @@ configure: $(BUILD)/build.ninja
 build: configure
 	cmake --build $(BUILD)
 
-run: build
+run: configure
+	cmake --build $(BUILD) --target otmsoil
 	$(BUILD)/bin/otmsoil run $(SCENE)
 
 test: build
