@@ -13,6 +13,7 @@ option(OTMSOIL_NATIVE "Tune for this machine (-march=native); local builds only"
 option(OTMSOIL_WERROR "Treat warnings as errors (CI)" OFF)
 option(OTMSOIL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(OTMSOIL_BUILD_BENCH "Build the Google Benchmark executable" ON)
+option(OTMSOIL_LIBFUZZER "Build the scene fuzz target for libFuzzer (clang; make fuzz)" OFF)
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -36,6 +37,11 @@ if(OTMSOIL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(OTMSOIL_LIBFUZZER)
+  # Coverage for libFuzzer in every object; the fuzz target adds the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 file(GLOB_RECURSE OTMSOIL_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER OTMSOIL_SOURCES EXCLUDE REGEX ".*/src/main\\.cpp$")
@@ -53,6 +59,7 @@ set_target_properties(otmsoil PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(fuzz)
 if(OTMSOIL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

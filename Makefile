@@ -11,6 +11,8 @@
 #   make validate   validation runs and plots under validation/ (within 30 minutes)
 #   make validate-full  the same plus the long runs (fine sweeps, resolved boundary layers)
 #   make sanitize   unit tests under AddressSanitizer + UBSan (Debug)
+#   make fuzz       the scene fuzz target for longer: the seeded driver (FUZZ_RUNS cases),
+#                   then libFuzzer with ASan + UBSan for FUZZ_SECONDS (clang-14, build-fuzz)
 
 BUILD ?= build
 SCENE ?= input/embankment.json
@@ -20,8 +22,13 @@ else
   CMAKE_FLAGS ?= -DOTMSOIL_NATIVE=ON
 endif
 CTEST_JOBS ?= 2
+FUZZ_RUNS ?= 20000
+FUZZ_SECONDS ?= 600
+# Meshes of at most this many nodes (the target's own bound is 1e4; smaller meshes give
+# libFuzzer under ASan tens of inputs a second instead of one in ten seconds).
+FUZZ_MAX_NODES ?= 2000
 
-.PHONY: all deps configure build run test bench scaling validate validate-full sanitize format clean
+.PHONY: all deps configure build run test bench scaling validate validate-full sanitize fuzz format clean
 
 all: build
 
@@ -64,8 +71,26 @@ sanitize:
 	cmake --build build-sanitize --target otmsoil_unit_tests otmsoil
 	ctest --test-dir build-sanitize --output-on-failure -L unit -j $(CTEST_JOBS)
 
+fuzz: configure
+	cmake --build $(BUILD) --target otmsoil_fuzz_driver
+	OMP_NUM_THREADS=1 OTMSOIL_MEMORY_LIMIT=3e9 OTMSOIL_FUZZ_MAX_NODES=$(FUZZ_MAX_NODES) \
+	  $(BUILD)/bin/otmsoil_fuzz_driver --runs $(FUZZ_RUNS) \
+	  --seed $$(date +%s) --timeout 120 --findings $(BUILD)/fuzz_findings input/*.json fuzz/seeds/*.fuzz
+	@command -v clang++-14 >/dev/null || { echo "make fuzz: libFuzzer needs clang-14 and" \
+	  "libclang-rt-14-dev (apt-get install clang-14 libclang-rt-14-dev)"; exit 1; }
+	CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DOTMSOIL_LIBFUZZER=ON -DOTMSOIL_BUILD_BENCH=OFF
+	cmake --build build-fuzz --target otmsoil_fuzz_libfuzzer
+	mkdir -p build-fuzz/corpus build-fuzz/findings
+	cp input/*.json fuzz/seeds/*.fuzz build-fuzz/corpus/
+	OMP_NUM_THREADS=1 OTMSOIL_MEMORY_LIMIT=3e9 OTMSOIL_FUZZ_MAX_NODES=$(FUZZ_MAX_NODES) \
+	  ASAN_OPTIONS=detect_leaks=0 \
+	  build-fuzz/bin/otmsoil_fuzz_libfuzzer build-fuzz/corpus -dict=fuzz/scene.dict \
+	  -max_total_time=$(FUZZ_SECONDS) -timeout=120 -rss_limit_mb=4096 -max_len=65536 \
+	  -artifact_prefix=build-fuzz/findings/
+
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD) build-sanitize
+	rm -rf $(BUILD) build-sanitize build-fuzz
