@@ -9,8 +9,9 @@
 // Accepted and rejected scenes are both fine. A finding, reported on stderr as
 // "FINDING <kind>: <detail>" before abort(), is: a rejection that is not one line starting
 // with the scene file, any exception other than SceneError, a check report with nan or inf,
-// a run stopped by an LME failure before its first step, an accepted body less than two
-// spacings across; crashes, hangs and runaway memory are the driver's (or libFuzzer's) to see.
+// a run stopped by an LME failure before its first step, an accepted rectangle less than a
+// spacing across or two along; crashes, hangs and runaway memory are the driver's (or libFuzzer's)
+// to see.
 #include <unistd.h>
 
 #include <algorithm>
@@ -146,10 +147,10 @@ void fuzz_one(const std::string& input) {
   otmsoil_fuzz_stage = 1;
   const otm::GeometrySpec& g = scene.geometry;
   if (g.type == otm::GeometrySpec::Type::rectangle &&
-      !(g.width >= 2.0 * g.spacing && g.height >= 2.0 * g.spacing))
-    finding("body less than two spacings across", "rectangle " + std::to_string(g.width) + " x " +
-                                                      std::to_string(g.height) + " at spacing " +
-                                                      std::to_string(g.spacing));
+      !(std::min(g.width, g.height) >= g.spacing && std::max(g.width, g.height) >= 2.0 * g.spacing))
+    finding("body less than a spacing across or two along",
+            "rectangle " + std::to_string(g.width) + " x " + std::to_string(g.height) +
+                " at spacing " + std::to_string(g.spacing));
   if (!(node_bound(scene) <= max_nodes())) return;  // meshes of at most 1e4 nodes
   otmsoil_fuzz_stage = 2;
 

@@ -610,15 +610,25 @@ void check_within_precision(double value, const std::string& shown, const Loc& l
              " spacings (double precision)");
 }
 
-// Every dimension of the body spans at least two spacings (one cell of nodes has no interior).
-void check_two_spacings(double size, const std::string& shown, const Loc& loc, double spacing,
-                        const std::string& what) {
-  if (!(size >= 2.0 * spacing))
-    loc.fail(shown + " is less than 2 spacings (geometry.spacing = " + fmt(spacing) +
-             "); allowed " + what + " >= 2 x spacing = " + fmt(2.0 * spacing));
+// A body spans at least one spacing across (a column one cell wide, its sides tied, is the 1D
+// oedometer) and two along its longer side: a larger spacing meshes it as a single cell.
+void check_spans_a_spacing(double size, const std::string& shown, const Loc& loc, double spacing,
+                           const std::string& what) {
+  if (!(size >= spacing))
+    loc.fail(shown + " is less than one spacing (geometry.spacing = " + fmt(spacing) +
+             "); allowed " + what + " >= spacing");
 }
 
-std::vector<Point> parse_polygon_vertices(const json& j, const Loc& loc, double spacing) {
+void check_longer_side(double x_extent, double y_extent, const Loc& spacing_loc, double spacing) {
+  const double longer = std::max(x_extent, y_extent);
+  if (!(longer >= 2.0 * spacing))
+    spacing_loc.fail(fmt(spacing) + " is more than half the body's longer side, " + fmt(longer) +
+                     " m; allowed spacing <= " + fmt(0.5 * longer) +
+                     " (the body spans at least 2 spacings one way)");
+}
+
+std::vector<Point> parse_polygon_vertices(const json& j, const Loc& loc, double spacing,
+                                          const Loc& spacing_loc) {
   if (!j.is_array()) wrong_type(j, loc, "an array of [x, y] vertices");
   std::vector<Point> v;
   for (std::size_t i = 0; i < j.size(); ++i) v.push_back(to_point(j[i], loc / i));
@@ -663,10 +673,11 @@ std::vector<Point> parse_polygon_vertices(const json& j, const Loc& loc, double 
   if (std::fabs(twice_area) <= 1e-12 * size * size)
     loc.fail(j, "has zero area; allowed a polygon with positive area");
   for (std::size_t k = 0; k < 2; ++k)
-    check_two_spacings(
+    check_spans_a_spacing(
         high[k] - low[k],
         show(j) + " spanning " + fmt(high[k] - low[k]) + " m in " + (k == 0 ? "x" : "y"), loc,
         spacing, k == 0 ? "the polygon's width" : "the polygon's height");
+  check_longer_side(high[0] - low[0], high[1] - low[1], spacing_loc, spacing);
   return v;
 }
 
@@ -691,8 +702,9 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
         check_within_precision(g.origin[k], show(json(g.origin)), o.at("origin"), g.spacing);
       check_within_precision(g.width, fmt(g.width), o.at("width"), g.spacing);
       check_within_precision(g.height, fmt(g.height), o.at("height"), g.spacing);
-      check_two_spacings(g.width, fmt(g.width), o.at("width"), g.spacing, "width");
-      check_two_spacings(g.height, fmt(g.height), o.at("height"), g.spacing, "height");
+      check_spans_a_spacing(g.width, fmt(g.width), o.at("width"), g.spacing, "width");
+      check_spans_a_spacing(g.height, fmt(g.height), o.at("height"), g.spacing, "height");
+      check_longer_side(g.width, g.height, o.at("spacing"), g.spacing);
       const double x0 = g.origin[0], y0 = g.origin[1], x1 = x0 + g.width, y1 = y0 + g.height;
       body.known = true;
       body.outline = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
@@ -705,7 +717,8 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
       Obj o(j, loc, {"type", "vertices", "edge_names", "spacing"}, "for type \"polygon\"");
       o.get("type");
       g.spacing = read_spacing(o);
-      g.vertices = parse_polygon_vertices(o.get("vertices"), o.at("vertices"), g.spacing);
+      g.vertices =
+          parse_polygon_vertices(o.get("vertices"), o.at("vertices"), g.spacing, o.at("spacing"));
       const std::size_t n = g.vertices.size();
       if (const json* names = o.find("edge_names")) {
         const Loc names_loc = o.at("edge_names");
@@ -762,7 +775,7 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
                                       {"foundation_thickness", g.foundation_thickness},
                                       {"foundation_margin", g.foundation_margin}}) {
         check_within_precision(size, fmt(size), o.at(key), g.spacing);
-        check_two_spacings(size, fmt(size), o.at(key), g.spacing, key);
+        check_spans_a_spacing(size, fmt(size), o.at(key), g.spacing, key);
       }
       check_within_precision(g.slope * g.embankment_height, fmt(g.slope), o.at("slope"), g.spacing);
       // Counter-clockwise from the left end of the base; x = 0 on the axis.

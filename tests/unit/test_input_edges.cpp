@@ -308,24 +308,34 @@ TEST(InputEdges, NonFiniteDerivedQuantitiesNameTheirKey) {
 }
 
 // 9. A spacing of 100 m on a 1 m column was accepted (4 nodes, 2 points).
-TEST(InputEdges, EveryBodyDimensionSpansTwoSpacings) {
+TEST(InputEdges, BodiesSpanTheirSpacing) {
   const std::string m = rejection(base(), "geometry.width", {"geometry.spacing=100"});
   EXPECT_TRUE(has(m,
-                  "geometry.width: 1 is less than 2 spacings (geometry.spacing = 100); "
-                  "allowed width >= 2 x spacing = 200"))
+                  "geometry.width: 1 is less than one spacing (geometry.spacing = 100); "
+                  "allowed width >= spacing"))
       << m;
-  rejection(base(), "geometry.height", {"geometry.height=0.15"});
-  EXPECT_NO_THROW(otm::parse_scene(base().dump(), kFile, {"geometry.width=0.2"}));
+  rejection(base(), "geometry.height", {"geometry.height=0.05"});
+  // One spacing across is a column one cell wide (tied: the 1D oedometer); but a body of one
+  // cell each way is not a mesh.
+  EXPECT_NO_THROW(otm::parse_scene(base().dump(), kFile, {"geometry.width=0.1"}));
+  const std::string cell =
+      rejection(base(), "geometry.spacing", {"geometry.width=0.15", "geometry.height=0.15"});
+  EXPECT_TRUE(has(cell,
+                  "geometry.spacing: 0.1 is more than half the body's longer side, 0.15 m; "
+                  "allowed spacing <= 0.075"))
+      << cell;
   json polygon = base();
   polygon["geometry"] = {
-      {"type", "polygon"}, {"vertices", {{0, 0}, {4, 0}, {4, 0.3}, {0, 0.3}}}, {"spacing", 0.2}};
+      {"type", "polygon"}, {"vertices", {{0, 0}, {4, 0}, {4, 0.3}, {0, 0.3}}}, {"spacing", 0.4}};
   polygon.erase("boundaries");
   polygon.erase("loads");
   EXPECT_TRUE(has(rejection(polygon, "geometry.vertices"), "spanning 0.3 m in y"));
+  polygon["geometry"]["vertices"] = {{0, 0}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
+  rejection(polygon, "geometry.spacing");
   json embankment = base();
   embankment["geometry"] = {{"type", "embankment"},
                             {"height", 10},
-                            {"crest_width", 1.5},
+                            {"crest_width", 0.5},
                             {"slope", 2},
                             {"foundation_thickness", 10},
                             {"foundation_margin", 20},
