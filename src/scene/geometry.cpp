@@ -367,16 +367,6 @@ Discretisation read_gmsh_model(double spacing, const std::string& scene_file,
   return d;
 }
 
-double polygon_twice_area(const std::vector<std::array<double, 2>>& v) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const auto& p = v[i];
-    const auto& q = v[(i + 1) % v.size()];
-    sum += p[0] * q[1] - q[0] * p[1];
-  }
-  return sum;
-}
-
 Discretisation discretise_polygon(const GeometrySpec& g, const std::string& scene_file) {
   require_spacing(g, scene_file);
   const auto& v = g.vertices;
@@ -523,6 +513,16 @@ Discretisation discretise(const GeometrySpec& geometry, const std::string& scene
       return discretise_mesh_file(geometry, scene_file);
   }
   fail(scene_file, "geometry.type", "unknown geometry type");
+}
+
+double polygon_twice_area(const std::vector<std::array<double, 2>>& v) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto& p = v[i];
+    const auto& q = v[(i + 1) % v.size()];
+    sum += p[0] * q[1] - q[0] * p[1];
+  }
+  return sum;
 }
 
 bool contains(const Discretisation& d, double x, double y) {

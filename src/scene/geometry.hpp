@@ -30,6 +30,9 @@ struct Discretisation {
 // Throws SceneError (naming the scene file and geometry key) if the geometry cannot be meshed.
 Discretisation discretise(const GeometrySpec& geometry, const std::string& scene_file);
 
+// Twice the signed area of a polygon (positive when counter-clockwise).
+double polygon_twice_area(const std::vector<std::array<double, 2>>& vertices);
+
 // True if (x, y) lies inside or on the boundary of the triangulated body.
 bool contains(const Discretisation& d, double x, double y);
 

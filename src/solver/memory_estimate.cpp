@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "scene/geometry.hpp"
+
 namespace otm {
 
 namespace {
@@ -25,16 +27,6 @@ constexpr double kBytesPerPoint = 768.0;
 constexpr double kBytesPerEntry = 48.0;
 // Nodes per h^2 of a Gmsh mesh of triangles of side h (2 / sqrt(3) = 1.155, and some).
 constexpr double kNodesPerSpacingSquared = 1.2;
-
-double polygon_area(const std::vector<std::array<double, 2>>& v) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const auto& p = v[i];
-    const auto& q = v[(i + 1) % v.size()];
-    twice += p[0] * q[1] - q[0] * p[1];
-  }
-  return 0.5 * std::fabs(twice);
-}
 
 double polygon_perimeter(const std::vector<std::array<double, 2>>& v) {
   double length = 0.0;
@@ -94,7 +86,7 @@ MemoryEstimate estimate_memory(const Scene& scene) {
     nodes = (std::max(1.0, std::round(g.width / h)) + 1.0) *
             (std::max(1.0, std::round(g.height / h)) + 1.0);
   } else {
-    nodes = kNodesPerSpacingSquared * polygon_area(g.vertices) / (h * h) +
+    nodes = kNodesPerSpacingSquared * 0.5 * std::fabs(polygon_twice_area(g.vertices)) / (h * h) +
             polygon_perimeter(g.vertices) / h;
   }
   return estimate_memory(scene, nodes, 2.0 * nodes);

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/column_scene.hpp"
 #include "../support/command_line.hpp"
 #include "../support/scratch_directory.hpp"
 #include "scene/input_file.hpp"
@@ -28,17 +29,8 @@ namespace fs = std::filesystem;
 
 constexpr const char* kFile = "input/edge.json";
 
-// A small valid scene: a 1 m x 2 m saturated column at h = 0.1 m.
 json base() {
-  return json::parse(R"({
-    "geometry": { "type": "rectangle", "width": 1, "height": 2, "spacing": 0.1 },
-    "soil": { "model": "hencky", "young_modulus": 1e7, "poisson_ratio": 0.3,
-              "solid_density": 2700, "porosity": 0.4 },
-    "water": { "bulk_modulus": 2e9, "permeability": 1e-4 },
-    "time": { "end": 1.0 },
-    "boundaries": { "bottom": { "u_y": "fixed" } },
-    "loads": [ { "boundary": "top", "traction": [0, -1e4] } ]
-  })");
+  return otm::test::column_scene();
 }
 
 // A unit square of 3 x 3 nodes (h = 0.5) with physical lines "bottom" and "top"; `node_5`

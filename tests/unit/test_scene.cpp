@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/column_scene.hpp"
 #include "core/state.hpp"
 #include "scene/scene.hpp"
 
@@ -21,20 +22,13 @@ namespace {
 
 constexpr const char* kFile = "input/x.json";
 
-// A small valid scene; tests change one thing in it.
+// A small valid scene with two probes; tests change one thing in it.
 json base() {
-  return json::parse(R"({
-    "geometry": { "type": "rectangle", "width": 1, "height": 2, "spacing": 0.1 },
-    "soil": { "model": "hencky", "young_modulus": 1e7, "poisson_ratio": 0.3,
-              "solid_density": 2700, "porosity": 0.4 },
-    "water": { "bulk_modulus": 2e9, "permeability": 1e-4 },
-    "time": { "end": 1.0 },
-    "boundaries": { "bottom": { "u_y": "fixed" } },
-    "loads": [ { "boundary": "top", "traction": [0, -1e4] } ],
-    "output": { "probes": [
+  json j = otm::test::column_scene();
+  j["output"] = json::parse(R"({ "probes": [
       { "name": "p", "field": "pore_pressure", "point": [0.5, 1] },
-      { "name": "r", "field": "reaction", "boundary": "bottom" } ] }
-  })");
+      { "name": "r", "field": "reaction", "boundary": "bottom" } ] })");
+  return j;
 }
 
 json square_polygon() {
