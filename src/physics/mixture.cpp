@@ -129,17 +129,18 @@ void check_derived(const Scene& scene) {
   for (const Quantity* q : quantities) {
     const double value = q->of(d);
     if (acceptable(value)) continue;
-    const std::string gives = " gives the " + std::string(q->name) + " = " + number(value) + " " +
-                              q->unit + "; allowed values for which it is finite and > 0";
+    const std::string what = "the " + std::string(q->name) + " = " + number(value) + " " +
+                             q->unit + "; allowed values for which it is finite and > 0";
     for (const Input& input : kInputs) {
       if (input.water && !scene.has_water) continue;
       Scene trial = materials;
       input.set_typical(trial);
       if (acceptable(q->of(derive(trial))))
-        throw SceneError(scene.file + ": " + input.key + ": " + input.shown(scene) + gives);
+        throw SceneError(scene.file + ": " + input.key + ": " + input.shown(scene) + " gives " +
+                         what);
     }
-    throw SceneError(scene.file + ": " + (scene.has_water ? "water" : "soil") + ": " +
-                     "the material constants" + gives);
+    throw SceneError(scene.file + ": " + (scene.has_water ? "water" : "soil") +
+                     ": the material constants give " + what);
   }
 }
 

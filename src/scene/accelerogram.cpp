@@ -113,7 +113,7 @@ TimeFunction read_two_column(const std::vector<std::string>& lines, const std::s
 }
 
 // Samples of a PEER record: a fixed count keeps a corrupt header from asking for gigabytes.
-constexpr long kMaxAt2Samples = 100'000'000;
+constexpr long kMaxAt2Samples = 10'000'000;
 
 TimeFunction read_peer_at2(const std::vector<std::string>& lines, const std::string& where) {
   const auto at = [&](std::size_t number) {

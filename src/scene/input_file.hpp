@@ -8,9 +8,10 @@
 
 namespace otm {
 
-// Scene files are a few kilobytes; records (accelerograms) up to tens of megabytes.
+// Scene files are a few kilobytes; records (accelerograms) up to tens of megabytes (a record
+// holds up to 8 bytes of samples per byte of file).
 inline constexpr std::size_t kMaxSceneBytes = std::size_t{16} << 20;
-inline constexpr std::size_t kMaxRecordBytes = std::size_t{256} << 20;
+inline constexpr std::size_t kMaxRecordBytes = std::size_t{64} << 20;
 
 // The contents of `path`. Throws SceneError "<prefix>: cannot open: <why>" if it is missing,
 // is not a regular file or cannot be read, and "<prefix>: larger than <max_bytes> bytes; ..."

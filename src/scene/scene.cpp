@@ -5,13 +5,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -373,8 +370,8 @@ struct MalformedJson {
 
 // The checks nlohmann::json leaves to its user, run over the text before it is parsed into
 // values: nesting depth, duplicate keys (merged silently by the parser) and numbers beyond
-// the double range (reported without their place). Each is a SceneError naming the key path
-// (`prefix` + path); a syntax error is a MalformedJson.
+// the double range (reported without their place). Each is a SceneError "<where><key path>:
+// ..."; a syntax error is a MalformedJson.
 class StructureCheck : public nlohmann::json_sax<json> {
  public:
   StructureCheck(const std::string& text, std::string where, std::string root)
@@ -949,7 +946,7 @@ void parse_elastic_constants(Obj& o, SoilSpec& s) {
   if (lam == 0.0 && mu == 0.0) {
     std::size_t smallest = kKeys.size();
     for (std::size_t i = 0; i < kKeys.size(); ++i)
-      if (i != 1 && *slots[i] &&
+      if (kKeys[i] != "poisson_ratio" && *slots[i] &&
           (smallest == kKeys.size() || std::fabs(**slots[i]) < std::fabs(**slots[smallest])))
         smallest = i;
     o.at(kKeys[smallest])
