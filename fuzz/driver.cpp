@@ -2,6 +2,7 @@
 // without libFuzzer: `make test` runs a fixed number of cases from a fixed seed.
 //
 //   otmsoil_fuzz_driver [--runs N] [--seed S] [--timeout SECONDS] [--findings DIR] SEED...
+//   otmsoil_fuzz_driver --replay [--timeout SECONDS] INPUT...
 //
 // Every case is a seed input (a scene, or a .fuzz file with --set and --file sections, see
 // scene_target.cpp) changed by one to three mutations: a --set override of an existing key
@@ -10,7 +11,8 @@
 // a control character, a character inserted or deleted. Each case runs in a child process
 // (one OpenMP thread, an address-space limit, an alarm), so that a crash, a hang or a runaway
 // allocation is a finding like the target's own. Findings are grouped by kind and written to
-// DIR with the input that found them; the exit code is 1 if there are any.
+// DIR with the input that found them; the exit code is 1 if there are any. --replay runs each
+// INPUT (a finding written to DIR, say) as it is, without mutations.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -41,6 +43,7 @@ using json = nlohmann::json;
 using Random = std::mt19937_64;
 
 struct Options {
+  bool replay = false;
   long runs = 300;
   std::uint64_t seed = 1;
   int timeout = 60;
@@ -309,7 +312,9 @@ Options parse(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (arg == "--runs") {
+    if (arg == "--replay") {
+      o.replay = true;
+    } else if (arg == "--runs") {
       o.runs = std::stol(value());
     } else if (arg == "--seed") {
       o.seed = std::stoull(value());
@@ -339,6 +344,17 @@ int main(int argc, char** argv) {
       (std::filesystem::temp_directory_path() / "otmsoil_fuzz_driver_XXXXXX").string();
   if (mkdtemp(scratch.data()) == nullptr) return 2;
   setenv("TMPDIR", scratch.c_str(), 1);
+  if (options.replay) {
+    int found = 0;
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      const Outcome o = run_case(seeds[i], options.timeout);
+      std::printf("%s: %s\n", options.seeds[i].c_str(),
+                  o.kind.empty() ? "no finding" : (o.kind + ": " + o.detail).c_str());
+      found += o.kind.empty() ? 0 : 1;
+    }
+    std::filesystem::remove_all(scratch);
+    return found > 0 ? 1 : 0;
+  }
   Random random(options.seed);
   std::map<std::string, std::pair<long, std::string>> groups;  // signature: count, input
   const auto start = std::chrono::steady_clock::now();

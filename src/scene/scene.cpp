@@ -1171,6 +1171,9 @@ TimeSpec parse_time(const json& j, const Loc& loc) {
     o.at("dt").fail(fmt(*t.dt) + " gives " + fmt6(t.end / *t.dt) +
                     " steps to time.end = " + fmt(t.end) + " s; allowed dt >= time.end / " +
                     fmt6(kMaxSteps) + " (at most " + fmt6(kMaxSteps) + " steps)");
+  if (t.dt && !(*t.dt <= t.end))
+    o.at("dt").fail(fmt(*t.dt) + " is longer than time.end = " + fmt(t.end) +
+                    " s; allowed dt <= time.end");
   t.max_steps = o.optional_integer("max_steps", 1);
   if (const auto every = o.optional_integer("critical_dt_every", 1)) {
     if (*every > INT_MAX) o.at("critical_dt_every").fail(std::to_string(*every) + " is too large");

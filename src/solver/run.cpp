@@ -635,7 +635,14 @@ std::string check_report(const Scene& scene) {
   line("critical dt (power iteration)", dt_crit, "s");
   line("h / V_fast", m.lme.spacing / d.biot_fast_speed, "s");
   line("dt used", dt, "s");
-  if (scene.has_water) line("alpha dt", d.drag_rate * dt, "");
+  if (scene.has_water) {
+    if (!std::isfinite(d.drag_rate * dt))
+      throw SceneError(scene.file + ": " + (scene.time.dt ? "time.dt" : "time.end") + ": " +
+                       format("alpha dt = %g x %g s is not finite; allowed a time step for "
+                              "which it is",
+                              d.drag_rate, dt));
+    line("alpha dt", d.drag_rate * dt, "");
+  }
   line("steps to time.end", std::ceil(scene.time.end / dt), "");
   return out.str();
 }

@@ -218,6 +218,8 @@ TEST(InputEdges, FrameCountIsBounded) {
   // The default, time.end / 50, underflows to 0 for a time.end of 5e-324.
   rejection(base(), "output.interval", {"time.end=5e-324"});
   EXPECT_TRUE(has(rejection(base(), "time.dt", {"time.dt=1e-15"}), "at most 1e+12 steps"));
+  // And not beyond time.end: the fuzz target found alpha dt = inf in check at dt = 1e308.
+  EXPECT_TRUE(has(rejection(base(), "time.dt", {"time.dt=1e308"}), "allowed dt <= time.end"));
   const fs::path dir = otm::test::scratch_directory();
   const std::string scene = write(dir / "scene.json", base().dump());
   const auto start = std::chrono::steady_clock::now();
@@ -293,6 +295,10 @@ TEST(InputEdges, NonFiniteDerivedQuantitiesNameTheirKey) {
   expect_exit_2("check " + scene +
                     " --set 'loads.0.time_function={\"type\": \"ramp\", \"duration\": 5e-324}'",
                 scene, "loads.0.time_function.duration: gives omega = inf");
+  // A drag rate of 5e300 1/s (k = 1e-300 m/s) over a step of 1e10 s: alpha dt is not finite.
+  expect_exit_2(
+      "check " + scene + " --set water.permeability=1e-300 --set time.end=1e10 --set time.dt=1e10",
+      scene, "time.dt: alpha dt = ");
   // A valid scene prints no nan or inf.
   const auto good = otm::test::run_otmsoil("check " + scene);
   EXPECT_EQ(good.exit_code, 0) << good.output;
