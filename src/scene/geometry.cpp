@@ -14,6 +14,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "scene/msh_check.hpp"
+
 namespace otm {
 namespace {
 
@@ -493,6 +495,8 @@ Discretisation discretise_mesh_file(const GeometrySpec& g, const std::string& sc
   if (first_line.rfind("$MeshFormat", 0) != 0)
     fail(scene_file, "geometry.file",
          g.mesh_file + " is not a Gmsh .msh file (it must start with $MeshFormat)");
+  in.seekg(0);
+  check_msh(in, scene_file + ": geometry.file: " + g.mesh_file);
   in.close();
   return with_gmsh(scene_file, "geometry.file", [&] {
     gmsh::open(path.string());
