@@ -400,16 +400,21 @@ class StructureCheck : public nlohmann::json_sax<json> {
       fail(excerpt(token) + " (" + place(position, token) +
            ") is out of range; allowed numbers of magnitude below 1.8e308");
     // e.what(): "[json.exception.parse_error.101] parse error at line 3, column 6: <why>",
-    // <why> ending in "; last read: '<token>'", the text since the token began (a whole
-    // comment block, say): that part is cut to an excerpt.
+    // <why> holding "; last read: '<token>'" (then perhaps "; expected <token kind>"), the
+    // text since the token began (a whole comment block, say): that part is cut to an excerpt.
     std::string what = e.what();
     const auto at = what.find("line ");
     if (at != std::string::npos) what = what.substr(at);
     const std::string last_read = "; last read: '";
     const auto cut = what.find(last_read);
-    if (cut != std::string::npos && what.back() == '\'') {
+    if (cut != std::string::npos) {
+      // The token ends at the quote before "; expected <token kind>", if any, else at the end.
       const std::size_t begin = cut + last_read.size();
-      what = what.substr(0, begin) + excerpt(what.substr(begin, what.size() - begin - 1)) + "'";
+      const std::size_t expected = what.rfind("'; expected ");
+      const std::size_t end = expected != std::string::npos && expected >= begin ? expected
+                              : what.back() == '\''                              ? what.size() - 1
+                                                                                 : what.size();
+      what = what.substr(0, begin) + excerpt(what.substr(begin, end - begin)) + what.substr(end);
     }
     throw MalformedJson{what};
   }

@@ -329,6 +329,11 @@ TEST(SceneErrors, MalformedJsonQuotesAnExcerptOfWhatItRead) {
       << message;
   EXPECT_TRUE(has(message, "; last read: '")) << message;
   EXPECT_LT(message.size(), 300u) << message;
+  // Where a key was expected, the message goes on after the token (found by libFuzzer).
+  const std::string key = error_of_text("{ /" + comments + "x }");
+  EXPECT_TRUE(has(key, "while parsing object key")) << key;
+  EXPECT_TRUE(has(key, "...'; expected string literal")) << key;
+  EXPECT_LT(key.size(), 300u) << key;
 }
 
 TEST(SceneErrors, DuplicateKey) {
