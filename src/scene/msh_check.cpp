@@ -41,6 +41,12 @@ class Reader {
     if (!digits) fail(std::string(what) + " \"" + excerpt(word) + "\" is not a count or a tag");
     return std::stoull(word);
   }
+  // The next line, which must have `n` words (`what` names it in the message).
+  std::vector<std::string> words(const char* inside, std::size_t n, const char* what) {
+    const auto w = words(inside);
+    expect_words(w, n, what);
+    return w;
+  }
   void expect_words(const std::vector<std::string>& w, std::size_t n, const char* what) {
     if (w.size() != n)
       fail(std::to_string(w.size()) + " numbers in " + what + "; expected " + std::to_string(n));
@@ -86,24 +92,19 @@ std::size_t element_nodes(Reader& r, std::size_t type) {
 
 void read_nodes(Reader& r, int version, std::unordered_set<std::size_t>& nodes) {
   if (version == 2) {
-    const auto head = r.words("$Nodes");
-    r.expect_words(head, 1, "the $Nodes header");
+    const auto head = r.words("$Nodes", 1, "the $Nodes header");
     for (std::size_t i = r.count(head[0], "node count"); i > 0; --i) {
-      const auto w = r.words("$Nodes");
-      r.expect_words(w, 4, "a node line (tag x y z)");
+      const auto w = r.words("$Nodes", 4, "a node line (tag x y z)");
       nodes.insert(r.count(w[0], "node tag"));
     }
   } else {
-    const auto head = r.words("$Nodes");
-    r.expect_words(head, 4, "the $Nodes header");
+    const auto head = r.words("$Nodes", 4, "the $Nodes header");
     for (std::size_t b = r.count(head[0], "block count"); b > 0; --b) {
-      const auto block = r.words("$Nodes");
-      r.expect_words(block, 4, "a node block header");
+      const auto block = r.words("$Nodes", 4, "a node block header");
       const bool parametric = r.count(block[2], "parametric flag") != 0;
       const std::size_t count = r.count(block[3], "node count");
       for (std::size_t i = 0; i < count; ++i) {
-        const auto w = r.words("$Nodes");
-        r.expect_words(w, 1, "a node tag line");
+        const auto w = r.words("$Nodes", 1, "a node tag line");
         nodes.insert(r.count(w[0], "node tag"));
       }
       for (std::size_t i = 0; i < count; ++i) {
@@ -117,8 +118,7 @@ void read_nodes(Reader& r, int version, std::unordered_set<std::size_t>& nodes) 
 
 void read_elements(Reader& r, int version, const std::unordered_set<std::size_t>& nodes) {
   if (version == 2) {
-    const auto head = r.words("$Elements");
-    r.expect_words(head, 1, "the $Elements header");
+    const auto head = r.words("$Elements", 1, "the $Elements header");
     for (std::size_t i = r.count(head[0], "element count"); i > 0; --i) {
       const auto w = r.words("$Elements");
       if (w.size() < 3) r.fail("an element line of " + std::to_string(w.size()) + " numbers");
@@ -129,16 +129,13 @@ void read_elements(Reader& r, int version, const std::unordered_set<std::size_t>
       check_element_nodes(r, {w.end() - static_cast<long>(n), w.end()}, nodes);
     }
   } else {
-    const auto head = r.words("$Elements");
-    r.expect_words(head, 4, "the $Elements header");
+    const auto head = r.words("$Elements", 4, "the $Elements header");
     for (std::size_t b = r.count(head[0], "block count"); b > 0; --b) {
-      const auto block = r.words("$Elements");
-      r.expect_words(block, 4, "an element block header");
+      const auto block = r.words("$Elements", 4, "an element block header");
       const std::size_t type = r.count(block[2], "element type");
       const std::size_t n = element_nodes(r, type);
       for (std::size_t i = r.count(block[3], "element count"); i > 0; --i) {
-        const auto w = r.words("$Elements");
-        r.expect_words(w, 1 + n, "an element line (tag, nodes)");
+        const auto w = r.words("$Elements", 1 + n, "an element line (tag, nodes)");
         check_element_nodes(r, {w.begin() + 1, w.end()}, nodes);
       }
     }
@@ -154,8 +151,7 @@ void check_msh(std::istream& in, const std::string& where) {
   std::string line;
   while (r.next_line(line)) {
     if (line == "$MeshFormat") {
-      const auto w = r.words("$MeshFormat");
-      r.expect_words(w, 3, "the format line (version, file type, size)");
+      const auto w = r.words("$MeshFormat", 3, "the format line (version, file type, size)");
       version = w[0] == "2.2" ? 2 : w[0] == "4.1" ? 4 : 0;
       if (version == 0)
         r.fail("version \"" + excerpt(w[0]) + "\"; allowed the MSH formats 2.2 and 4.1");
