@@ -29,9 +29,9 @@ double twice_signed_area(const Discretisation& d, const std::array<int, 3>& t) {
                            d.node_x[t[2]], d.node_y[t[2]]);
 }
 
-std::string number(double value) {
+std::string number(double value, int digits = 10) {
   std::ostringstream out;
-  out.precision(10);
+  out.precision(digits);
   out << value;
   return out.str();
 }
@@ -298,7 +298,7 @@ Discretisation read_gmsh_model(double spacing, const std::string& scene_file,
         if (!std::isfinite(v) || std::abs(v) > kMaxSpacingsFromOrigin * spacing)
           fail(scene_file, key,
                "node " + std::to_string(node_tags[k]) + " has " + "xyz"[c] + " = " + number(v) +
-                   "; allowed finite coordinates within " + number(kMaxSpacingsFromOrigin) +
+                   "; allowed finite coordinates within " + number(kMaxSpacingsFromOrigin, 6) +
                    " spacings (geometry.spacing = " + number(spacing) + ") of 0");
       }
       if (std::abs(coordinates[3 * k + 2]) > 1e-9 * spacing)
