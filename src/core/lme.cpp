@@ -54,7 +54,7 @@ LmeFailure::LmeFailure(std::size_t point_index, double point_x, double point_y,
 
 namespace {
 
-enum class Outcome { converged, no_neighbours, singular, not_converged };
+enum class Outcome { converged, no_neighbours, degenerate_metric, singular, not_converged };
 
 // Backtracking halvings of a Newton step before giving up (reference §6.1 safeguard).
 constexpr int kMaxHalvings = 8;
@@ -304,6 +304,15 @@ Metric point_metric(const Points& points, std::size_t p) {
   return {points.metric_xx[p], points.metric_xy[p], points.metric_yy[p]};
 }
 
+// A metric that is not finite and positive definite, or a point that is not at a finite
+// position, comes from a run that has already blown up (or from absurd loads); it is reported
+// as an LME failure instead of reaching the ellipse query.
+bool usable_metric(const Points& points, std::size_t p) {
+  const Metric B = point_metric(points, p);
+  return std::isfinite(points.x[p]) && std::isfinite(points.y[p]) && std::isfinite(B.xx) &&
+         std::isfinite(B.xy) && std::isfinite(B.yy) && B.xx > 0.0 && B.yy > 0.0 && B.det() > 0.0;
+}
+
 // LME at material point p over the given nodes, with the point's prior.
 Solution solve_at_point(const Points& points, std::size_t p, const LmeSettings& settings,
                         const double* nx, const double* ny, int count, double lambda[2], double* N,
@@ -312,6 +321,7 @@ Solution solve_at_point(const Points& points, std::size_t p, const LmeSettings& 
     return solve_lme(points.x[p], points.y[p], nx, ny, count, settings,
                      IsotropicPrior{settings.beta()}, lambda, N, dNdx, dNdy);
   }
+  if (!usable_metric(points, p)) return {Outcome::degenerate_metric, 0};
   return solve_lme(points.x[p], points.y[p], nx, ny, count, settings,
                    MetricPrior{point_metric(points, p)}, lambda, N, dNdx, dNdy);
 }
@@ -320,8 +330,12 @@ Solution solve_at_point(const Points& points, std::size_t p, const LmeSettings& 
 // d^T B_p d <= -ln(tol) of its metric.
 void query_support(const NeighbourSearch& search, const Points& points, std::size_t p,
                    const LmeSettings& settings, std::vector<int>& out) {
-  if (settings.metric == LmeMetric::isotropic) {
+  if (!std::isfinite(points.x[p]) || !std::isfinite(points.y[p])) {
+    out.clear();
+  } else if (settings.metric == LmeMetric::isotropic) {
     search.query(points.x[p], points.y[p], out);
+  } else if (!usable_metric(points, p)) {
+    out.clear();
   } else {
     search.query_ellipse(points.x[p], points.y[p], point_metric(points, p),
                          settings.support_level(), out);
@@ -332,6 +346,9 @@ const char* describe(Outcome outcome) {
   switch (outcome) {
     case Outcome::no_neighbours:
       return "no neighbour nodes within the support radius";
+    case Outcome::degenerate_metric:
+      return "its LME metric or its position is not finite and positive definite (the run has "
+             "blown up)";
     case Outcome::singular:
       return "outside the convex hull of its neighbours (Newton: J not positive definite)";
     case Outcome::not_converged:

@@ -14,6 +14,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "scene/msh_check.hpp"
+
 namespace otm {
 namespace {
 
@@ -27,9 +29,9 @@ double twice_signed_area(const Discretisation& d, const std::array<int, 3>& t) {
                            d.node_x[t[2]], d.node_y[t[2]]);
 }
 
-std::string number(double value) {
+std::string number(double value, int digits = 10) {
   std::ostringstream out;
-  out.precision(10);
+  out.precision(digits);
   out << value;
   return out.str();
 }
@@ -291,6 +293,14 @@ Discretisation read_gmsh_model(double spacing, const std::string& scene_file,
     for (std::size_t k = 0; k < node_tags.size(); ++k) {
       const auto found = index_of_tag.find(node_tags[k]);
       if (found == index_of_tag.end()) continue;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double v = coordinates[3 * k + c];
+        if (!std::isfinite(v) || std::abs(v) > kMaxSpacingsFromOrigin * spacing)
+          fail(scene_file, key,
+               "node " + std::to_string(node_tags[k]) + " has " + "xyz"[c] + " = " + number(v) +
+                   "; allowed finite coordinates within " + number(kMaxSpacingsFromOrigin, 6) +
+                   " spacings (geometry.spacing = " + number(spacing) + ") of 0");
+      }
       if (std::abs(coordinates[3 * k + 2]) > 1e-9 * spacing)
         fail(scene_file, key,
              "node " + std::to_string(node_tags[k]) + " has z = " + number(coordinates[3 * k + 2]) +
@@ -359,16 +369,6 @@ Discretisation read_gmsh_model(double spacing, const std::string& scene_file,
   return d;
 }
 
-double polygon_twice_area(const std::vector<std::array<double, 2>>& v) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const auto& p = v[i];
-    const auto& q = v[(i + 1) % v.size()];
-    sum += p[0] * q[1] - q[0] * p[1];
-  }
-  return sum;
-}
-
 Discretisation discretise_polygon(const GeometrySpec& g, const std::string& scene_file) {
   require_spacing(g, scene_file);
   const auto& v = g.vertices;
@@ -380,10 +380,12 @@ Discretisation discretise_polygon(const GeometrySpec& g, const std::string& scen
     if (!std::isfinite(v[i][0]) || !std::isfinite(v[i][1]))
       fail(scene_file, "geometry.vertices", "vertex " + std::to_string(i) + " is not finite");
     const auto& q = v[(i + 1) % n];
-    if (std::hypot(q[0] - v[i][0], q[1] - v[i][1]) <= 1e-9 * g.spacing)
+    const double length = std::hypot(q[0] - v[i][0], q[1] - v[i][1]);
+    if (!(length > 1e-9 * g.spacing))
       fail(scene_file, "geometry.vertices",
-           "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
-               " coincide; edges must have a positive length");
+           "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " are " +
+               number(length) + " m apart, less than 1e-9 x geometry.spacing = " +
+               number(g.spacing) + "; allowed edges longer than 1e-9 spacings");
   }
   const double twice_area = polygon_twice_area(v);
   if (!(twice_area > 0.0))
@@ -493,6 +495,8 @@ Discretisation discretise_mesh_file(const GeometrySpec& g, const std::string& sc
   if (first_line.rfind("$MeshFormat", 0) != 0)
     fail(scene_file, "geometry.file",
          g.mesh_file + " is not a Gmsh .msh file (it must start with $MeshFormat)");
+  in.seekg(0);
+  check_msh(in, scene_file + ": geometry.file: " + g.mesh_file);
   in.close();
   return with_gmsh(scene_file, "geometry.file", [&] {
     gmsh::open(path.string());
@@ -513,6 +517,16 @@ Discretisation discretise(const GeometrySpec& geometry, const std::string& scene
       return discretise_mesh_file(geometry, scene_file);
   }
   fail(scene_file, "geometry.type", "unknown geometry type");
+}
+
+double polygon_twice_area(const std::vector<std::array<double, 2>>& v) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto& p = v[i];
+    const auto& q = v[(i + 1) % v.size()];
+    sum += p[0] * q[1] - q[0] * p[1];
+  }
+  return sum;
 }
 
 bool contains(const Discretisation& d, double x, double y) {

@@ -5,21 +5,48 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <utility>
 
+#include "physics/mixture.hpp"
 #include "scene/accelerogram.hpp"
+#include "scene/input_file.hpp"
 
 namespace otm {
+
+std::string escape_control_characters(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      static const char kHex[] = "0123456789abcdef";
+      out += {'\\', 'x', kHex[byte >> 4], kHex[byte & 0xf]};
+    }
+  }
+  return out;
+}
+
+std::string excerpt(const std::string& text) {
+  if (text.size() <= kMaxExcerpt) return text;
+  std::size_t cut = kMaxExcerpt - 3;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return text.substr(0, cut) + "...";
+}
 
 namespace {
 
@@ -27,18 +54,46 @@ using json = nlohmann::json;
 using Point = std::array<double, 2>;
 
 // Numbers in messages: short, and still valid JSON.
-std::string fmt(double v) {
+std::string fmt(double v, int digits = 15) {
   std::ostringstream s;
-  s.precision(15);
+  s.precision(digits);
   s << v;
   return s.str();
 }
 
+// Bounds and other numbers the reader derives, in 6 digits: 1e+09, 0.138155.
+std::string fmt6(double v) {
+  return fmt(v, 6);
+}
+
+// Writes `value` as JSON into `out` until `out` holds more than kMaxExcerpt characters: a value
+// may be an array of a million numbers, and only its beginning is shown.
+void append_excerpt(const json& value, std::string& out) {
+  const auto dump = [](const json& scalar) {
+    return scalar.dump(-1, ' ', false, json::error_handler_t::replace);
+  };
+  if (value.is_array() || value.is_object()) {
+    out += value.is_array() ? '[' : '{';
+    bool first = true;
+    for (auto it = value.begin(); it != value.end() && out.size() <= kMaxExcerpt; ++it) {
+      if (!first) out += ',';
+      first = false;
+      if (value.is_object()) out += dump(json(excerpt(it.key()))) + ':';
+      append_excerpt(it.value(), out);
+    }
+    out += value.is_array() ? ']' : '}';
+  } else if (value.is_string()) {
+    out += dump(json(excerpt(value.get_ref<const std::string&>())));
+  } else {
+    out += dump(value);
+  }
+}
+
+// A value as it is quoted in messages: valid JSON when short, else its beginning and "...".
 std::string show(const json& value) {
-  constexpr std::size_t kMaxShown = 80;
-  std::string text = value.dump();
-  if (text.size() > kMaxShown) text = text.substr(0, kMaxShown - 3) + "...";
-  return text;
+  std::string text;
+  append_excerpt(value, text);
+  return excerpt(text);
 }
 
 std::string quoted_list(const std::vector<std::string>& names) {
@@ -100,7 +155,8 @@ class Loc {
   const std::string& file() const { return *file_; }
 
   [[noreturn]] void fail(const std::string& message) const {
-    throw SceneError(*file_ + ": " + (path_.empty() ? "(top level)" : path_) + ": " + message);
+    throw SceneError(*file_ + ": " + (path_.empty() ? "(top level)" : excerpt(path_)) + ": " +
+                     message);
   }
   [[noreturn]] void fail(const json& value, const std::string& message) const {
     fail(show(value) + " " + message);
@@ -303,58 +359,130 @@ E peek_enum(const json& j, const Loc& loc, const std::string& key, const EnumTab
 // ---------------------------------------------------------------------------------------------
 // JSON text and overrides
 
-json parse_json(const std::string& text, const std::string& file) {
-  // Duplicate keys are silently merged by nlohmann::json; catch them with the parser callback.
+// Nested arrays and objects a scene may use (the schema needs 5): deeper text is rejected
+// before it becomes JSON values, whose destruction and printing recurse once per level.
+constexpr std::size_t kMaxNesting = 64;
+
+// A text that is not JSON at all (a syntax error); the message starts with "line L, column C".
+struct MalformedJson {
+  std::string what;
+};
+
+// The checks nlohmann::json leaves to its user, run over the text before it is parsed into
+// values: nesting depth, duplicate keys (merged silently by the parser) and numbers beyond
+// the double range (reported without their place). Each is a SceneError "<where><key path>:
+// ..."; a syntax error is a MalformedJson.
+class StructureCheck : public nlohmann::json_sax<json> {
+ public:
+  StructureCheck(const std::string& text, std::string where, std::string root)
+      : text_(text), where_(std::move(where)), root_(std::move(root)) {}
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& name) override {
+    Frame& top = stack_.back();
+    top.key = name;
+    if (!top.keys.insert(name).second) fail("duplicate key; a key may appear once per object");
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& token,
+                   const nlohmann::detail::exception& e) override {
+    if (e.id == 406)  // out_of_range.406: number overflow
+      fail(excerpt(token) + " (" + place(position, token) +
+           ") is out of range; allowed numbers of magnitude below 1.8e308");
+    // e.what(): "[json.exception.parse_error.101] parse error at line 3, column 6: <why>",
+    // <why> holding "; last read: '<token>'" (then perhaps "; expected <token kind>"), the
+    // text since the token began (a whole comment block, say): that part is cut to an excerpt.
+    std::string what = e.what();
+    const auto at = what.find("line ");
+    if (at != std::string::npos) what = what.substr(at);
+    const std::string last_read = "; last read: '";
+    const auto cut = what.find(last_read);
+    if (cut != std::string::npos) {
+      // The token ends at the quote before "; expected <token kind>", if any, else at the end.
+      const std::size_t begin = cut + last_read.size();
+      const std::size_t expected = what.rfind("'; expected ");
+      const std::size_t end = expected != std::string::npos && expected >= begin ? expected
+                              : what.back() == '\''                              ? what.size() - 1
+                                                                                 : what.size();
+      what = what.substr(0, begin) + excerpt(what.substr(begin, end - begin)) + what.substr(end);
+    }
+    throw MalformedJson{what};
+  }
+
+ private:
   struct Frame {
     bool is_array = false;
     std::size_t index = 0;  // array: element being read
     std::string key;        // object: key being read
     std::set<std::string> keys;
   };
-  std::vector<Frame> stack;
-  const auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        stack.push_back(Frame{event == json::parse_event_t::array_start, 0, {}, {}});
-        break;
-      case json::parse_event_t::key: {
-        Frame& top = stack.back();
-        top.key = parsed.get<std::string>();
-        if (!top.keys.insert(top.key).second) {
-          std::string path;
-          for (const Frame& f : stack)
-            path += (path.empty() ? "" : ".") + (f.is_array ? std::to_string(f.index) : f.key);
-          throw SceneError(file + ": " + path +
-                           ": duplicate key; a key may appear once per object");
-        }
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        stack.pop_back();
-        if (!stack.empty() && stack.back().is_array) ++stack.back().index;
-        break;
-      case json::parse_event_t::value:
-        if (!stack.empty() && stack.back().is_array) ++stack.back().index;
-        break;
-    }
+
+  bool value() {
+    if (!stack_.empty() && stack_.back().is_array) ++stack_.back().index;
     return true;
-  };
+  }
+  bool open(bool is_array) {
+    if (stack_.size() >= kMaxNesting)
+      fail("nests arrays and objects deeper than " + std::to_string(kMaxNesting) +
+           " levels; allowed at most " + std::to_string(kMaxNesting));
+    stack_.push_back(Frame{is_array, 0, {}, {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return value();
+  }
+  // "line L, column C" of the token that ends at byte `end` (both counted from 1).
+  std::string place(std::size_t end, const std::string& token) const {
+    const std::size_t start = std::min(end, text_.size()) - std::min(end, token.size());
+    const std::size_t newline = start == 0 ? std::string::npos : text_.rfind('\n', start - 1);
+    const std::size_t line_begin = newline == std::string::npos ? 0 : newline + 1;
+    const auto line = 1 + std::count(text_.begin(), text_.begin() + start, '\n');
+    return "line " + std::to_string(line) + ", column " + std::to_string(start - line_begin + 1);
+  }
+  [[noreturn]] void fail(const std::string& message) const {
+    std::string path = root_;
+    for (const Frame& f : stack_)
+      path += (path.empty() ? "" : ".") + (f.is_array ? std::to_string(f.index) : f.key);
+    throw SceneError(where_ + (path.empty() ? "(top level)" : excerpt(path)) + ": " + message);
+  }
+
+  const std::string& text_;
+  std::string where_, root_;
+  std::vector<Frame> stack_;
+};
+
+// Parses `text` (comments allowed) after the structure check; `root` is the key path of the
+// text's value (empty for a scene, the overridden key for a --set value).
+json parse_checked(const std::string& text, const std::string& where, const std::string& root) {
+  StructureCheck check(text, where, root);
+  json::sax_parse(text, &check, json::input_format_t::json, /*strict=*/true,
+                  /*ignore_comments=*/true);
+  return json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
+}
+
+json parse_json(const std::string& text, const std::string& file) {
   try {
-    return json::parse(text, callback, /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    // e.what(): "[json.exception.parse_error.101] parse error at line 3, column 6: <why>"
-    std::string what = e.what();
-    const auto at = what.find("line ");
-    what = at == std::string::npos ? what : what.substr(at);
+    return parse_checked(text, file + ": ", "");
+  } catch (const MalformedJson& e) {
+    std::string what = e.what;
     std::replace(what.begin(), what.end(), '\n', ' ');
     throw SceneError(file + ": malformed JSON at " + what);
   }
 }
 
 void apply_override(json& root, const std::string& text, const std::string& file) {
-  const std::string where = file + ": --set \"" + text + "\": ";
+  const std::string where = file + ": --set \"" + excerpt(text) + "\": ";
   const auto eq = text.find('=');
   if (eq == std::string::npos)
     throw SceneError(where + "malformed override; expected key.path=value");
@@ -365,10 +493,18 @@ void apply_override(json& root, const std::string& text, const std::string& file
   for (std::string part; std::getline(split, part, '.');) parts.push_back(part);
   if (key.empty() || key.back() == '.' ||
       std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
-    throw SceneError(where + "malformed key path \"" + key + "\"; expected key.path=value");
+    throw SceneError(where + "malformed key path \"" + excerpt(key) +
+                     "\"; expected key.path=value");
+  if (parts.size() > kMaxNesting)
+    throw SceneError(where + "key path of " + std::to_string(parts.size()) +
+                     " parts; allowed at most " + std::to_string(kMaxNesting));
 
-  json value = json::parse(value_text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) value = value_text;  // a plain string: --set soil.model=hencky
+  json value;
+  try {
+    value = parse_checked(value_text, where, key);
+  } catch (const MalformedJson&) {
+    value = value_text;  // a plain string: --set soil.model=hencky
+  }
 
   json* node = &root;
   std::string walked;
@@ -381,16 +517,16 @@ void apply_override(json& root, const std::string& text, const std::string& file
       });
       const std::size_t index = numeric && part.size() < 10 ? std::stoul(part) : SIZE_MAX;
       if (index > node->size())
-        throw SceneError(where + walked + " is an array of " + std::to_string(node->size()) +
-                         " entries; \"" + part + "\" is not an index in 0.." +
-                         std::to_string(node->size()));
+        throw SceneError(where + excerpt(walked) + " is an array of " +
+                         std::to_string(node->size()) + " entries; \"" + excerpt(part) +
+                         "\" is not an index in 0.." + std::to_string(node->size()));
       if (index == node->size()) node->push_back(nullptr);  // index == size appends
       node = &(*node)[index];
     } else if (node->is_object()) {
       node = &(*node)[part];
     } else {
-      throw SceneError(where + walked + " is " + described_type(*node) + "; cannot set key \"" +
-                       part + "\" inside it");
+      throw SceneError(where + excerpt(walked) + " is " + described_type(*node) +
+                       "; cannot set key \"" + excerpt(part) + "\" inside it");
     }
     walked += (walked.empty() ? "" : ".") + part;
   }
@@ -454,12 +590,60 @@ bool contains(const std::vector<Point>& outline, const Point& p) {
   return inside;
 }
 
-std::vector<Point> parse_polygon_vertices(const json& j, const Loc& loc) {
+// Node spacings a scene may use [m]: far beyond, the point volumes h^2 and the LME locality
+// gamma / h^2 leave the range of normal doubles.
+constexpr double kMinSpacing = 1e-6, kMaxSpacing = 1e6;
+
+double read_spacing(Obj& o) {
+  const double h = o.positive("spacing");
+  if (!(h >= kMinSpacing && h <= kMaxSpacing))
+    o.at("spacing").fail(fmt(h) + " is out of range; allowed " + fmt6(kMinSpacing) +
+                         " <= spacing <= " + fmt6(kMaxSpacing) + " (m)");
+  return h;
+}
+
+// A coordinate or a size of the body, `value`, shown as `shown`.
+void check_within_precision(double value, const std::string& shown, const Loc& loc,
+                            double spacing) {
+  if (!(std::fabs(value) <= kMaxSpacingsFromOrigin * spacing))
+    loc.fail(shown + " is " + fmt6(std::fabs(value) / spacing) +
+             " spacings from 0 (geometry.spacing = " + fmt(spacing) +
+             "); allowed coordinates and sizes within " + fmt6(kMaxSpacingsFromOrigin) +
+             " spacings (double precision)");
+}
+
+// A body spans at least one spacing across (a column one cell wide, its sides tied, is the 1D
+// oedometer) and two along its longer side: a larger spacing meshes it as a single cell.
+void check_spans_a_spacing(double size, const std::string& shown, const Loc& loc, double spacing,
+                           const std::string& what) {
+  if (!(size >= spacing))
+    loc.fail(shown + " is less than one spacing (geometry.spacing = " + fmt(spacing) +
+             "); allowed " + what + " >= spacing");
+}
+
+void check_longer_side(double x_extent, double y_extent, const Loc& spacing_loc, double spacing) {
+  const double longer = std::max(x_extent, y_extent);
+  if (!(longer >= 2.0 * spacing))
+    spacing_loc.fail(fmt(spacing) + " is more than half the body's longer side, " + fmt(longer) +
+                     " m; allowed spacing <= " + fmt(0.5 * longer) +
+                     " (the body spans at least 2 spacings one way)");
+}
+
+std::vector<Point> parse_polygon_vertices(const json& j, const Loc& loc, double spacing,
+                                          const Loc& spacing_loc) {
   if (!j.is_array()) wrong_type(j, loc, "an array of [x, y] vertices");
   std::vector<Point> v;
   for (std::size_t i = 0; i < j.size(); ++i) v.push_back(to_point(j[i], loc / i));
   const std::size_t n = v.size();
   if (n < 3) loc.fail(j, "has " + std::to_string(n) + " vertices; allowed a polygon of at least 3");
+  Point low = v[0], high = low;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      check_within_precision(v[i][k], show(j[i]), loc / i, spacing);
+      low[k] = std::min(low[k], v[i][k]);
+      high[k] = std::max(high[k], v[i][k]);
+    }
+  }
   const double size = extent(v), tol = 1e-9 * size;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t next = (i + 1) % n;
@@ -490,6 +674,12 @@ std::vector<Point> parse_polygon_vertices(const json& j, const Loc& loc) {
     twice_area += v[i][0] * v[(i + 1) % n][1] - v[(i + 1) % n][0] * v[i][1];
   if (std::fabs(twice_area) <= 1e-12 * size * size)
     loc.fail(j, "has zero area; allowed a polygon with positive area");
+  for (std::size_t k = 0; k < 2; ++k)
+    check_spans_a_spacing(
+        high[k] - low[k],
+        show(j) + " spanning " + fmt(high[k] - low[k]) + " m in " + (k == 0 ? "x" : "y"), loc,
+        spacing, k == 0 ? "the polygon's width" : "the polygon's height");
+  check_longer_side(high[0] - low[0], high[1] - low[1], spacing_loc, spacing);
   return v;
 }
 
@@ -508,8 +698,15 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
       g.width = o.positive("width");
       g.height = o.positive("height");
       if (o.find("origin")) g.origin = o.point("origin");
-      g.spacing = o.positive("spacing");
+      g.spacing = read_spacing(o);
       o.finish();
+      for (std::size_t k = 0; k < 2; ++k)
+        check_within_precision(g.origin[k], show(json(g.origin)), o.at("origin"), g.spacing);
+      check_within_precision(g.width, fmt(g.width), o.at("width"), g.spacing);
+      check_within_precision(g.height, fmt(g.height), o.at("height"), g.spacing);
+      check_spans_a_spacing(g.width, fmt(g.width), o.at("width"), g.spacing, "width");
+      check_spans_a_spacing(g.height, fmt(g.height), o.at("height"), g.spacing, "height");
+      check_longer_side(g.width, g.height, o.at("spacing"), g.spacing);
       const double x0 = g.origin[0], y0 = g.origin[1], x1 = x0 + g.width, y1 = y0 + g.height;
       body.known = true;
       body.outline = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
@@ -521,7 +718,9 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
     case GeometrySpec::Type::polygon: {
       Obj o(j, loc, {"type", "vertices", "edge_names", "spacing"}, "for type \"polygon\"");
       o.get("type");
-      g.vertices = parse_polygon_vertices(o.get("vertices"), o.at("vertices"));
+      g.spacing = read_spacing(o);
+      g.vertices =
+          parse_polygon_vertices(o.get("vertices"), o.at("vertices"), g.spacing, o.at("spacing"));
       const std::size_t n = g.vertices.size();
       if (const json* names = o.find("edge_names")) {
         const Loc names_loc = o.at("edge_names");
@@ -543,7 +742,6 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
       } else {
         for (std::size_t i = 0; i < n; ++i) g.edge_names.push_back("edge_" + std::to_string(i));
       }
-      g.spacing = o.positive("spacing");
       o.finish();
       double twice_area = 0.0;
       for (std::size_t i = 0; i < n; ++i)
@@ -572,8 +770,16 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
       g.slope = o.positive("slope");
       g.foundation_thickness = o.positive("foundation_thickness");
       g.foundation_margin = o.positive("foundation_margin");
-      g.spacing = o.positive("spacing");
+      g.spacing = read_spacing(o);
       o.finish();
+      for (const auto& [key, size] : {std::pair<const char*, double>{"height", g.embankment_height},
+                                      {"crest_width", g.crest_width},
+                                      {"foundation_thickness", g.foundation_thickness},
+                                      {"foundation_margin", g.foundation_margin}}) {
+        check_within_precision(size, fmt(size), o.at(key), g.spacing);
+        check_spans_a_spacing(size, fmt(size), o.at(key), g.spacing, key);
+      }
+      check_within_precision(g.slope * g.embankment_height, fmt(g.slope), o.at("slope"), g.spacing);
       // Counter-clockwise from the left end of the base; x = 0 on the axis.
       const double H = g.embankment_height, Hf = g.foundation_thickness;
       const double half_crest = 0.5 * g.crest_width, toe = half_crest + g.slope * H;
@@ -604,7 +810,7 @@ Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file
         o.at("file").fail(json(file), "not found (looked for " + resolved.string() +
                                           "); allowed a path relative to the scene file");
       g.mesh_file = resolved.string();
-      g.spacing = o.positive("spacing");
+      g.spacing = read_spacing(o);
       o.finish();
       break;
     }
@@ -654,15 +860,19 @@ TimeFunction parse_time_function(const json& j, const Loc& loc) {
     }
     case T::record: {
       // A recorded history (accelerogram), read now; path relative to the scene file.
-      Obj o(j, loc, {"type", "file"}, variant);
+      static const EnumTable<RecordFormat> kFormats = {{"two_column", RecordFormat::two_column},
+                                                       {"peer_at2", RecordFormat::peer_at2}};
+      Obj o(j, loc, {"type", "file", "format"}, variant);
       o.get("type");
       const std::string file = o.str("file");
-      if (file.empty()) o.at("file").fail("\"\" is empty; allowed a path to a two-column file");
+      if (file.empty()) o.at("file").fail("\"\" is empty; allowed a path to a record file");
+      const RecordFormat format = o.enumeration_or("format", kFormats, record_format_of(file));
       std::filesystem::path resolved(file);
       if (resolved.is_relative())
         resolved = std::filesystem::path(loc.file()).parent_path() / resolved;
       o.finish();
-      f = read_record(resolved.lexically_normal().string(), loc.file(), o.at("file").path());
+      f = read_record(resolved.lexically_normal().string(), loc.file(), o.at("file").path(),
+                      format);
       break;
     }
   }
@@ -736,6 +946,19 @@ void parse_elastic_constants(Obj& o, SoilSpec& s) {
   } else {  // G && lambda
     mu = *G;
     lam = *lambda;
+  }
+  // Constants so small that lambda and G both underflow to 0 (5e-324) determine no material.
+  if (lam == 0.0 && mu == 0.0) {
+    std::size_t smallest = kKeys.size();
+    for (std::size_t i = 0; i < kKeys.size(); ++i)
+      if (kKeys[i] != "poisson_ratio" && *slots[i] &&
+          (smallest == kKeys.size() || std::fabs(**slots[i]) < std::fabs(**slots[smallest])))
+        smallest = i;
+    o.at(kKeys[smallest])
+        .fail(fmt(**slots[smallest]) +
+              " is too small: lame_lambda and shear_modulus both come out as 0 (below the "
+              "smallest double); allowed a " +
+              kKeys[smallest] + " for which shear_modulus > 0");
   }
   // E, nu, K and G are checked where given; for the derived constants check the implied ones.
   const double implied_nu = lam / (2.0 * (lam + mu));
@@ -949,6 +1172,13 @@ TimeSpec parse_time(const json& j, const Loc& loc) {
     o.at("cfl").fail(fmt(t.cfl) + " is out of range; allowed 0 < cfl <= 2");
   t.dt = o.optional_number("dt");
   if (t.dt) check_positive(*t.dt, o.at("dt"));
+  if (t.dt && !(t.end / *t.dt <= kMaxSteps))
+    o.at("dt").fail(fmt(*t.dt) + " gives " + fmt6(t.end / *t.dt) +
+                    " steps to time.end = " + fmt(t.end) + " s; allowed dt >= time.end / " +
+                    fmt6(kMaxSteps) + " (at most " + fmt6(kMaxSteps) + " steps)");
+  if (t.dt && !(*t.dt <= t.end))
+    o.at("dt").fail(fmt(*t.dt) + " is longer than time.end = " + fmt(t.end) +
+                    " s; allowed dt <= time.end");
   t.max_steps = o.optional_integer("max_steps", 1);
   if (const auto every = o.optional_integer("critical_dt_every", 1)) {
     if (*every > INT_MAX) o.at("critical_dt_every").fail(std::to_string(*every) + " is too large");
@@ -957,6 +1187,10 @@ TimeSpec parse_time(const json& j, const Loc& loc) {
   o.finish();
   return t;
 }
+
+// Largest LME support radius [spacings] and neighbour-bin skin [support radii].
+constexpr double kMaxSupportRadius = 10.0;
+constexpr double kMaxSkin = 10.0;
 
 LmeSpec parse_lme(const json& j, const Loc& loc) {
   using S = LmeSpec::Search;
@@ -970,8 +1204,24 @@ LmeSpec parse_lme(const json& j, const Loc& loc) {
   l.gamma = o.positive_or("gamma", l.gamma);
   l.tolerance = o.number_or("tolerance", l.tolerance);
   check_open(l.tolerance, o.at("tolerance"), 0.0, 1.0);
+  // The support radius h sqrt(-ln(tolerance) / gamma) must reach the corners of a point's own
+  // triangle (at least one spacing; beyond gamma = -ln(tolerance) points are left with fewer
+  // than three neighbours and their shape functions fail) and stays within kMaxSupportRadius
+  // spacings (100 times the neighbours of a radius of one spacing).
+  const double log_tolerance = -std::log(l.tolerance);
+  const double radius = std::sqrt(log_tolerance / l.gamma);  // in spacings
+  if (!(radius >= 1.0 && radius <= kMaxSupportRadius))
+    o.at("gamma").fail(fmt(l.gamma) + " gives a support radius of " + fmt6(radius) +
+                       " spacings (with tolerance " + fmt(l.tolerance) + "); allowed " +
+                       fmt6(log_tolerance / (kMaxSupportRadius * kMaxSupportRadius)) +
+                       " <= gamma <= " + fmt6(log_tolerance) +
+                       " = -ln(tolerance), a support radius of 1 to " + fmt6(kMaxSupportRadius) +
+                       " spacings");
   l.search = o.enumeration_or("search", kSearch, l.search);
   l.skin = o.positive_or("skin", l.skin);
+  if (!(l.skin <= kMaxSkin))
+    o.at("skin").fail(fmt(l.skin) + " is out of range; allowed 0 < skin <= " + fmt6(kMaxSkin) +
+                      " (a fraction of the support radius)");
   o.finish();
   return l;
 }
@@ -1053,10 +1303,22 @@ ProbeSpec parse_probe(const json& j, const Loc& loc, const Body& body) {
   return p;
 }
 
+// Frames a run may write with output.interval: each costs a VTU file pair, and an interval
+// below the precision of the time would stall the frame clock.
+constexpr double kMaxFrames = 1e5;
+
+void check_frame_count(double interval, const Loc& loc, double end_time) {
+  if (!(end_time / interval <= kMaxFrames))
+    loc.fail(fmt(interval) + " gives " + fmt6(end_time / interval) + " frames over time.end = " +
+             fmt(end_time) + " s; allowed interval >= time.end / " + fmt6(kMaxFrames) + " = " +
+             fmt6(end_time / kMaxFrames) + " (at most " + fmt6(kMaxFrames) + " frames)");
+}
+
 OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double end_time) {
   OutputSpec out;
   if (j == nullptr) {
     out.interval = end_time / 50.0;
+    check_frame_count(out.interval, loc / "interval", end_time);
     return out;
   }
   Obj o(*j, loc, {"every", "interval", "vtu", "probe_every", "probes"});
@@ -1070,6 +1332,7 @@ OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double 
   if (interval) check_positive(*interval, o.at("interval"));
   out.every = every.value_or(0);
   out.interval = every ? 0.0 : interval.value_or(end_time / 50.0);
+  if (!every) check_frame_count(out.interval, o.at("interval"), end_time);
   if (const json* v = o.find("vtu")) out.vtu = to_bool(*v, o.at("vtu"));
   out.probe_every = o.optional_integer("probe_every", 1).value_or(out.probe_every);
   if (const json* probes = o.find("probes")) {
@@ -1177,6 +1440,7 @@ Scene build_scene(const json& root, const std::string& file) {
   if (const json* v = o.find("solver")) s.solver = parse_solver(*v, o.at("solver"));
   s.output = parse_output(o.find("output"), o.at("output"), body, s.time.end);
   o.finish();
+  check_derived(s);
   return s;
 }
 
@@ -1190,15 +1454,7 @@ Scene parse_scene(const std::string& text, const std::string& path,
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw SceneError(path + ": cannot open: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(path + ": cannot read: " + std::strerror(errno));
-  return parse_scene(text.str(), path, overrides);
+  return parse_scene(read_input_file(path, kMaxSceneBytes, path), path, overrides);
 }
 
 }  // namespace otm

@@ -15,12 +15,28 @@
 
 namespace otm {
 
+// `text` with every control character (bytes 0x00-0x1f and 0x7f) written as an escape:
+// \n, \r, \t, else \xNN. Messages echo file names, key paths and record lines as given;
+// escaped, a newline cannot split a message and a NUL cannot cut it short.
+std::string escape_control_characters(const std::string& text);
+
+// Values, file lines, override texts and key paths quoted in messages are cut to this many
+// characters: `text` itself when short, else its beginning and "...".
+inline constexpr std::size_t kMaxExcerpt = 80;
+std::string excerpt(const std::string& text);
+
 // Raised for any bad input; what() is the one-line message
-// "<file>: <key>: <value> <what is allowed>". The CLI prints it and exits with code 2.
+// "<file>: <key>: <value> <what is allowed>" (control characters escaped). The CLI prints it
+// and exits with code 2.
 class SceneError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit SceneError(const std::string& message)
+      : std::runtime_error(escape_control_characters(message)) {}
 };
+
+// Coordinates and sizes of a body may reach this many node spacings from 0: positions then
+// keep about 1e-7 h of precision (the shape functions fail near 1e15 spacings).
+inline constexpr double kMaxSpacingsFromOrigin = 1e9;
 
 struct GeometrySpec {
   enum class Type { rectangle, polygon, mesh_file, embankment };
@@ -97,6 +113,10 @@ struct BaseAccelerationSpec {
   double amplitude = 0.0;  // horizontal base acceleration a(t) = amplitude * f(t) [m/s^2]
   TimeFunction time_function;
 };
+
+// Steps a run may take to time.end: the time accumulates step by step, and far more steps
+// stop advancing it in double precision (t + dt == t).
+inline constexpr double kMaxSteps = 1e12;
 
 struct TimeSpec {
   double end = 0.0;          // [s]

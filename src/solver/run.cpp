@@ -22,6 +22,7 @@
 #include "solver/explicit_step.hpp"
 #include "solver/geostatic.hpp"
 #include "solver/instability_detector.hpp"
+#include "solver/memory_estimate.hpp"
 #include "solver/probes.hpp"
 
 namespace otm {
@@ -154,28 +155,72 @@ std::string format(const char* fmt, Args... args) {
 
 }  // namespace
 
+namespace {
+
+// A boundary name of the scene that the mesh (of a mesh file) lacks.
+void require_mesh_boundary(const Scene& scene, const Discretisation& mesh, const std::string& key,
+                           const std::string& name) {
+  if (mesh.boundaries.count(name)) return;
+  std::string names;
+  for (const auto& [known, boundary] : mesh.boundaries)
+    names += (names.empty() ? "\"" : ", \"") + known + "\"";
+  throw SceneError(scene.file + ": " + key + ": \"" + excerpt(name) +
+                   "\" is not a boundary of the mesh; allowed " +
+                   (names.empty() ? std::string("none (the mesh names no boundaries)") : names));
+}
+
+// The shape functions of the initial configuration, computed once on copies before anything
+// is written: a failure there is the input's (an LME locality or a mesh the points cannot be
+// solved on), so a SceneError naming lme.gamma and the geometry rather than a stopped run.
+void check_initial_shape_functions(const Scene& scene, const Model& m) {
+  Points points = m.points;
+  NeighbourSearch search(scene.lme.search == LmeSpec::Search::kd_tree
+                             ? NeighbourSearch::Method::kd_tree
+                             : NeighbourSearch::Method::cell_list,
+                         m.lme.support_radius(), scene.lme.skin * m.lme.support_radius());
+  ShapeTable table;
+  try {
+    compute_shape_table(points, m.nodes, search, m.lme, table);
+  } catch (const LmeFailure& e) {
+    throw SceneError(scene.file + ": lme.gamma: " + format("%.15g", scene.lme.gamma) +
+                     " with geometry.spacing " + format("%.15g", scene.geometry.spacing) + ": " +
+                     e.what() +
+                     "; allowed a gamma and a mesh on which every point has shape functions "
+                     "(a smaller gamma, or a finer or more regular mesh)");
+  }
+}
+
+}  // namespace
+
 Model prepare_model(const Scene& scene, Discretisation* mesh_out) {
+  const MemoryLimit limit = memory_limit();
+  const bool mesh_file = scene.geometry.type == GeometrySpec::Type::mesh_file;
+  if (!mesh_file) check_memory(scene, estimate_memory(scene), limit);
   Discretisation mesh = discretise(scene.geometry, scene.file);
+  if (mesh_file)
+    check_memory(scene,
+                 estimate_memory(scene, static_cast<double>(mesh.node_x.size()),
+                                 static_cast<double>(mesh.point_x.size())),
+                 limit);
   for (std::size_t i = 0; i < scene.output.probes.size(); ++i) {
     const ProbeSpec& probe = scene.output.probes[i];
+    const std::string key = "output.probes." + std::to_string(i);
     if (probe.field == "reaction") {
-      if (!mesh.boundaries.count(probe.boundary)) {
-        throw SceneError(scene.file + ": output.probes." + std::to_string(i) + ".boundary: \"" +
-                         probe.boundary + "\" is not a boundary of the mesh");
-      }
+      require_mesh_boundary(scene, mesh, key + ".boundary", probe.boundary);
     } else if (probe.field != "base_acceleration" &&
                !contains(mesh, probe.point[0], probe.point[1])) {
-      throw SceneError(scene.file + ": output.probes." + std::to_string(i) + ".point: [" +
+      throw SceneError(scene.file + ": " + key + ".point: [" +
                        format("%g, %g", probe.point[0], probe.point[1]) +
                        "] lies outside the body; allowed: a point inside the geometry");
     }
   }
-  for (const auto& [name, bc] : scene.boundaries) {
-    if (!mesh.boundaries.count(name)) {
-      throw SceneError(scene.file + ": boundaries." + name + ": not a boundary of the mesh");
-    }
-  }
+  for (const auto& [name, bc] : scene.boundaries)
+    require_mesh_boundary(scene, mesh, "boundaries." + name, name);
+  for (std::size_t i = 0; i < scene.loads.size(); ++i)
+    require_mesh_boundary(scene, mesh, "loads." + std::to_string(i) + ".boundary",
+                          scene.loads[i].boundary);
   Model m = build_model(scene, mesh);
+  check_initial_shape_functions(scene, m);
   if (mesh_out) *mesh_out = std::move(mesh);
   return m;
 }
@@ -457,6 +502,11 @@ std::string dynamic_regime_report(const Scene& scene, const Derived& d, double d
   }
   line("H", drainage_length, "m");
   const DynamicRegime r = dynamic_regime(d, scene.water, rate.omega, drainage_length);
+  if (!(rate.omega > 0.0 && std::isfinite(rate.omega) && std::isfinite(r.pi1) &&
+        std::isfinite(r.pi2) && std::isfinite(r.pi1 * r.pi2)))
+    throw SceneError(scene.file + ": " + rate.key + ": gives omega = " +
+                     format("%g rad/s, Pi1 = %g, Pi2 = %g", rate.omega, r.pi1, r.pi2) +
+                     "; allowed a loading rate for which omega, Pi1 and Pi2 are finite");
   line("Pi1 = k rho V_c^2 / (rho_w g omega H^2)", r.pi1, "");
   line("Pi2 = omega^2 H^2 / V_c^2", r.pi2, "");
   line("Pi1 Pi2", r.pi1 * r.pi2, "");
@@ -476,7 +526,16 @@ std::string check_report(const Scene& scene) {
   initialise(m);
   CriticalTimeStep critical;
   const double dt_crit = critical.estimate(m, kFirstPowerIterations);
+  if (!(dt_crit > 0.0 && std::isfinite(dt_crit)))
+    throw SceneError(scene.file + ": geometry: " + format("%g", dt_crit) +
+                     " s is the critical time step of the power iteration; allowed a scene "
+                     "whose critical time step is finite and > 0");
   const double dt = scene.time.dt ? *scene.time.dt : scene.time.cfl * dt_crit;
+  if (!(scene.time.end / dt <= kMaxSteps))
+    throw SceneError(scene.file + ": time.end: " +
+                     format("%.15g s is %g steps of %g s (time.cfl x critical dt); allowed at "
+                            "most %g steps",
+                            scene.time.end, scene.time.end / dt, dt, kMaxSteps));
   std::ostringstream out;
   auto line = [&](const char* label, double value, const char* unit) {
     char buffer[256];
@@ -523,7 +582,14 @@ std::string check_report(const Scene& scene) {
   line("critical dt (power iteration)", dt_crit, "s");
   line("h / V_fast", m.lme.spacing / d.biot_fast_speed, "s");
   line("dt used", dt, "s");
-  if (scene.has_water) line("alpha dt", d.drag_rate * dt, "");
+  if (scene.has_water) {
+    if (!std::isfinite(d.drag_rate * dt))
+      throw SceneError(scene.file + ": " + (scene.time.dt ? "time.dt" : "time.end") + ": " +
+                       format("alpha dt = %g x %g s is not finite; allowed a time step for "
+                              "which it is",
+                              d.drag_rate, dt));
+    line("alpha dt", d.drag_rate * dt, "");
+  }
   line("steps to time.end", std::ceil(scene.time.end / dt), "");
   return out.str();
 }

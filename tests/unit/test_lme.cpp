@@ -754,3 +754,36 @@ TEST(LmeValuesInClosedHull, NextToAHullVertex) {
   for (int a = 0; a < grid_nodes.size(); ++a)
     EXPECT_NEAR(corner[a], grid_nodes.x[a] == 0.0 && grid_nodes.y[a] == 0.0 ? 1.0 : 0.0, 1e-6);
 }
+
+// A run that has blown up (inf positions, a metric pushed by a non-finite ΔF) reaches the
+// reconnect as an LmeFailure naming the point, on every thread count, not as an exception
+// thrown inside the parallel region (std::terminate; found by Fuzz.SceneInputs at a footing
+// velocity of -1e308 m/s).
+TEST(LmeShapeTable, BlownUpPointIsReportedAsAnLmeFailure) {
+  const double h = 0.5;
+  for (const otm::LmeMetric metric : {otm::LmeMetric::deformation, otm::LmeMetric::isotropic}) {
+    for (int threads : {1, 2}) {
+      ThreadCount count(threads);
+      Block b = make_block(8, 6, h, 3);
+      LmeSettings settings = block_settings(h);
+      settings.metric = metric;
+      otm::reset_metric(b.points, settings);
+      otm::NeighbourSearch search(otm::NeighbourSearch::Method::cell_list,
+                                  settings.support_radius(), 0.1 * settings.support_radius());
+      otm::ShapeTable table;
+      otm::compute_shape_table(b.points, b.nodes, search, settings, table);
+      const std::size_t bad = b.points.count / 2;
+      if (metric == otm::LmeMetric::isotropic) {
+        b.points.x[bad] = std::numeric_limits<double>::infinity();
+      } else {
+        b.points.metric_xx[bad] = std::numeric_limits<double>::quiet_NaN();
+      }
+      try {
+        otm::compute_shape_table(b.points, b.nodes, search, settings, table);
+        ADD_FAILURE() << "no LmeFailure";
+      } catch (const otm::LmeFailure& e) {
+        EXPECT_EQ(e.point, bad);
+      }
+    }
+  }
+}

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/column_scene.hpp"
 #include "core/state.hpp"
 #include "scene/scene.hpp"
 
@@ -21,20 +22,13 @@ namespace {
 
 constexpr const char* kFile = "input/x.json";
 
-// A small valid scene; tests change one thing in it.
+// A small valid scene with two probes; tests change one thing in it.
 json base() {
-  return json::parse(R"({
-    "geometry": { "type": "rectangle", "width": 1, "height": 2, "spacing": 0.1 },
-    "soil": { "model": "hencky", "young_modulus": 1e7, "poisson_ratio": 0.3,
-              "solid_density": 2700, "porosity": 0.4 },
-    "water": { "bulk_modulus": 2e9, "permeability": 1e-4 },
-    "time": { "end": 1.0 },
-    "boundaries": { "bottom": { "u_y": "fixed" } },
-    "loads": [ { "boundary": "top", "traction": [0, -1e4] } ],
-    "output": { "probes": [
+  json j = otm::test::column_scene();
+  j["output"] = json::parse(R"({ "probes": [
       { "name": "p", "field": "pore_pressure", "point": [0.5, 1] },
-      { "name": "r", "field": "reaction", "boundary": "bottom" } ] }
-  })");
+      { "name": "r", "field": "reaction", "boundary": "bottom" } ] })");
+  return j;
 }
 
 json square_polygon() {
@@ -324,6 +318,22 @@ TEST(SceneErrors, MalformedJsonReportsLineAndColumn) {
   const std::string message = error_of_text("{\n  \"time\": {\n    \"end\" 1 }\n}");
   EXPECT_EQ(message.rfind(std::string(kFile) + ": malformed JSON at line 3, column", 0), 0u)
       << message;
+}
+
+TEST(SceneErrors, MalformedJsonQuotesAnExcerptOfWhatItRead) {
+  // The parser reports the text since the token began: here a whole block of comments.
+  std::string comments;
+  for (int i = 0; i < 50; ++i) comments += "// comment line " + std::to_string(i) + "\n";
+  const std::string message = error_of_text("{ \"time\": /" + comments + "x }");
+  EXPECT_EQ(message.rfind(std::string(kFile) + ": malformed JSON at line 51, column 1", 0), 0u)
+      << message;
+  EXPECT_TRUE(has(message, "; last read: '")) << message;
+  EXPECT_LT(message.size(), 300u) << message;
+  // Where a key was expected, the message goes on after the token (found by libFuzzer).
+  const std::string key = error_of_text("{ /" + comments + "x }");
+  EXPECT_TRUE(has(key, "while parsing object key")) << key;
+  EXPECT_TRUE(has(key, "...'; expected string literal")) << key;
+  EXPECT_LT(key.size(), 300u) << key;
 }
 
 TEST(SceneErrors, DuplicateKey) {
