@@ -40,7 +40,7 @@ add_test(NAME Validation.LargeStrainOracleSelfTest
          COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/validation/large_strain.py" --self-test)
 set_tests_properties(Validation.LargeStrainOracleSelfTest PROPERTIES LABELS unit)
 
-# The linearised stability oracle's table for make validate (validation/cases/05_linear_stability.sh).
+# The linearised stability oracle's table for make validate (validation/cases/45_linear_stability.sh).
 add_executable(otmsoil_linear_stability tools/linear_stability_table.cpp)
 target_compile_options(otmsoil_linear_stability PRIVATE ${OTMSOIL_WARNINGS} ${OTMSOIL_OPT})
 target_link_libraries(otmsoil_linear_stability PRIVATE otmsoil_core)

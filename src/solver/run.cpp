@@ -361,7 +361,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
         unstable(
             format("local instability at material point %zu at (%.6g, %.6g): its volume "
                    "changed by |d ln J| = %.3g in this step, for %d steps beyond %g times "
-                   "its rms %.3g of the steps before plus %g (README \"Stability\")",
+                   "its rms %.3g of the steps before plus %g (README \"Guards that report\")",
                    p, m.points.x[p], m.points.y[p], alarm->value, InstabilityDetector::kPersistence,
                    InstabilityDetector::kFactor, alarm->scale, InstabilityDetector::kFloor));
       }

@@ -62,7 +62,8 @@ BlockRun run_block(double q_over_D, double gamma, const std::string& metric,
 // Settlement within 1% of (1 - lambda) H and the top's corners within 3% of its middle
 // (measured 0.2 / 0.4 / 0.8% and 2.5 / 2.6 / 2.7% at q/D = 0.25 / 0.5 / 1, gamma = 1.8).
 TEST(CompressedBlock, DefaultMetricSettlesToTheUniaxialAnswer) {
-  for (const auto& [q, gamma] : {std::pair{0.25, 1.8}, {0.5, 1.8}, {1.0, 1.8}, {1.0, 4.0}}) {
+  for (const auto& [q, gamma] :
+       {std::pair{0.25, 1.8}, {0.5, 1.8}, {1.0, 1.8}, {0.25, 4.0}, {0.5, 4.0}, {1.0, 4.0}}) {
     const BlockRun run = run_block(q, gamma, "elastic");
     ASSERT_EQ(run.result.exit_code, 0) << run.result.message;
     const double expected = 1.0 - uniaxial_stretch(q);

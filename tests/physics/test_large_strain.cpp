@@ -181,30 +181,38 @@ void expect_within_reference_tolerances(const TransientErrors& e, const std::vec
 
 // The transient finite-strain oracle of §3.2 with input/large_strain_transient.json (hencky_cauchy,
 // k = k0 J^2, k0 = 2e-3 m/s, K_w = 100 D, 41 nodes over H = 1 m, two cells wide between smooth
-// walls) at m_v q = 0.1. The tolerances separate the large-strain answer from the small-strain
-// one (settlement q H / D U: 0.047 s_inf off at T_v = 1) and from constant k (0.04 s_inf at
-// T_v = 0.5). K_w = 100 D changes the result by about 1% (storage n0 / K_w = 0.0075 m_v).
+// walls, point integration) at m_v q = 0.1. The tolerances separate the large-strain answer from
+// the small-strain one (settlement q H / D U: 0.047 s_inf off at T_v = 1) and from constant k (0.04
+// s_inf at T_v = 0.5). K_w = 100 D changes the result by about 1% (storage n0 / K_w = 0.0075 m_v).
 TEST(LargeStrainConsolidation, TransientMatchesFiniteStrainSolution) {
   const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
   expect_within_reference_tolerances(
-      run_transient(0.1, {"geometry.width=0.05", "time.end=0.125"}, Tv, "large_strain_transient"),
+      run_transient(0.1, {"geometry.width=0.05", "solver.integration=\"point\"", "time.end=0.125"},
+                    Tv, "large_strain_transient"),
       Tv);
 }
 
 // The same at m_v q = 1, the load of the §3.2 table (the column ends at J = e^-1, s = 0.632 H),
-// as a strictly one-dimensional column: one cell wide with the left and right sides tied (a
-// laterally periodic, i.e. infinite, layer: the oedometer of §3.2), 81 nodes over H.
-// Between walls (u_x = 0, u_y free) the same run is unstable at m_v q >= 0.25: the nodes of a
-// row drift apart in u_y from the drained top (a mode u_y(x) that the 1D solution does not
-// have), see input/large_strain_transient.json. With the sides tied the run is stable and
-// converges: max |p - p_ref| / q = 0.042 at h = 0.025 m and 0.024 at h = 0.0125 m (at T_v = 1,
-// the second point below the drained top), |s - s_ref| / s_inf = 0.006.
+// on the scene's plate: 8 cells wide between smooth walls, h = 0.025 m, with the consistent
+// integration (solver.integration). With point integration the same plate stops within 10 ms
+// (a mode u_y(x) from the drained top; TransientPlateNeedsConsistentIntegrationAtUnitMvQ).
+// Before the LME metric and the consistent integration it passed only as a one-cell column with
+// the sides tied.
 TEST(LargeStrainConsolidation, TransientMatchesFiniteStrainSolutionAtUnitMvQ) {
   const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
   expect_within_reference_tolerances(
-      run_transient(1.0,
-                    {"geometry.spacing=0.0125", "geometry.width=0.0125",
-                     "tied=[[\"left\",\"right\"]]", "time.end=0.125"},
-                    Tv, "large_strain_transient_unit"),
-      Tv);
+      run_transient(1.0, {"time.end=0.125"}, Tv, "large_strain_transient_unit"), Tv);
+}
+
+// Where the method fails, stated as a test: the same plate with point integration stops with
+// exit code 3 (the time-step floor or the local-instability detector) before T_v = 0.1, on
+// the drained top where the mode u_y(x) starts, instead of writing a wrong answer.
+TEST(LargeStrainConsolidation, TransientPlateNeedsConsistentIntegrationAtUnitMvQ) {
+  const Scene scene = load_scene(
+      test::source_path("input/large_strain_transient.json"),
+      {"output.vtu=false", "output.probes=null", "solver.integration=\"point\"", "time.end=0.02"});
+  const RunResult r = test::run_quiet(scene, test::temp_dir("large_strain_transient_point"));
+  std::printf("point integration: exit %d: %s\n", r.exit_code, r.message.c_str());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.message.find("material point"), std::string::npos);
 }

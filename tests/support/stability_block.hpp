@@ -7,7 +7,7 @@
 //           balances the homogeneous stress, in the same compression;
 //   shear:  bottom and top fixed, sides tied (a periodic layer), in simple shear
 //           F = [[1, stretch], [0, 1]] (stretch = gamma_xy here).
-// Shared by the test and validation/linear_stability.sh.
+// Shared by the test and the tool of validation/cases/45_linear_stability.sh.
 #pragma once
 
 #include <cmath>

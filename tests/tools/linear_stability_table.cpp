@@ -1,4 +1,4 @@
-// The table of the linearised stability oracle (validation/linear_stability.sh): for each
+// The table of the linearised stability oracle (validation/cases/45_linear_stability.sh): for each
 // setting, metric, integration, gamma and state, the smallest and largest eigenvalue of M^-1 K
 // and the largest imaginary part, in units of G / (rho h^2), as CSV on stdout.
 //

@@ -1,13 +1,16 @@
 # tier: validate full
 # Rigid footing on a Drucker-Prager plate (reference §4.2 items 1 and 2; validation/footing.py).
-# validate: the drained Prandtl check at h = 0.2 m (as the ctest, with frames and the plot), and
-# the four saturated dilatancy cases at h = 0.2 m with the footing rate and the permeability
-# both 5 times the seed's (v B / c_v as in the seed), to s/B = 0.52.
-# full: in addition the drained check at h = 0.1 m and the four saturated cases at the seed's
-# rate (2e-2 m/s, k = 1e-4). Beside the footing edge the soil is sheared into slivers; from
-# s/B ~ 0.33 some points there leave the hull of the nodes within their support radius and use
-# the reconnect fallback (lme.hpp; summary.json lme_extended_point_steps), and the time step
-# follows their growing LME gradients (run.cpp).
+# validate: the drained Prandtl check at h = 0.2 and 0.1 m, and the four saturated dilatancy
+# cases at h = 0.2 m with the footing rate and the permeability both 5 times the seed's
+# (v B / c_v as in the seed), to s/B = 0.52.
+# full: in addition the drained check at h = 0.05 m with the convergence of q(s/B = 0.5) in h
+# (successive differences and the Richardson extrapolation from h = 0.2, 0.1, 0.05), and the
+# four saturated cases at the seed's rate (2e-2 m/s, k = 1e-4).
+# Beside the footing edge the soil is sheared into slivers: a point that leaves the hull of the
+# nodes in its support uses the reconnect fallback (lme.hpp; summary.json
+# lme_extended_point_steps, a row per drained run), and the time step follows the growing LME
+# gradients there, which may not fall below 0.1 of the first step's (a row; README "Guards that
+# report").
 # The contractant psi = -10 case collapses near s/B = 0.5 (the soil under the footing reaches
 # the cone's apex, where the pore pressure carries the load, and q falls below half its peak):
 # the surface pore pressure rows cover the loading up to that collapse, over the largest
@@ -25,6 +28,7 @@ footing_run() {  # row-label scene --out dir [otmsoil options]
   row "$label" "otmsoil exit code, run $(basename "$3")" "$code" 0 0
 }
 
+drained_q=()  # q(s/B = 0.5) [kPa] of the drained runs, in the order of their spacings
 footing_drained() {  # spacing
   local spacing=$1 t0 t1 label="Footing drained (h = $1)" tag=${1/./}
   t0=$(date +%s)
@@ -41,6 +45,11 @@ footing_drained() {  # spacing
     0.10 $((t1 - t0))
   row "$label" "inertia abs(R_foot + R_base) / abs(R_foot)" \
     "$(json_get "$json" cases "drained_h$tag" inertia_ratio)" 0.01 $((t1 - t0))
+  local summary="$results/footing_drained_$tag/summary.json"
+  row_min "$label" "smallest dt / first dt" \
+    "$($py -c "import json; print('%.4g' % json.load(open('$summary'))['dt_smallest_fraction'])")" 0.1 $((t1 - t0))
+  echo "$label: $($py -c "import json; print(json.load(open('$summary'))['lme_extended_point_steps'])") point-steps on the reconnect fallback"
+  drained_q+=("$($py -c "import json,sys; print(json.loads(sys.argv[1])['cases']['drained_h$tag']['limit_pressure'] / 1e3)" "$json")")
 }
 
 footing_saturated() {  # label spacing run-suffix [extra otmsoil options]
@@ -78,9 +87,23 @@ for k, c in json.loads(sys.argv[1])['cases'].items():
 }
 
 footing_drained 0.2
+footing_drained 0.1
 footing_saturated "h = 0.2, 5 x rate and k" 0.2 fast "${fast_footing[@]}"
 if [[ $tier == full ]]; then
-  footing_drained 0.15
-  footing_drained 0.1
+  footing_drained 0.05
+  # Convergence in h: q at h = 0.2, 0.1, 0.05; the observed order p from the two differences
+  # and the Richardson extrapolation q_R = q_h + (q_h - q_2h) / (2^p - 1).
+  conv=$($py -c "import json, math, sys
+q = [float(v) for v in sys.argv[1:]]
+d1, d2 = q[1] - q[0], q[2] - q[1]
+ratio = abs(d2 / d1)
+p = -math.log(ratio, 2) if 0 < ratio < 1 else float('nan')
+qr = q[2] + d2 / (2**p - 1) if p == p else float('nan')
+print(json.dumps({'q': q, 'differences': [d1, d2], 'ratio': ratio, 'order': p, 'richardson': qr}))" "${drained_q[@]}")
+  echo "drained footing convergence: $conv"
+  row "Footing drained (h = 0.2, 0.1, 0.05)" "abs(q_0.05 - q_0.1) / abs(q_0.1 - q_0.2) (below 1: converging)" \
+    "$(json_get "$conv" ratio)" 1 0
+  row "Footing drained (h = 0.2, 0.1, 0.05)" "Richardson q / 1483.5 kPa - 1.05, absolute" \
+    "$($py -c "import json,sys; print('%.4g' % abs(json.loads(sys.argv[1])['richardson'] / 1483.5 - 1.05))" "$conv")" 0.10 0
   footing_saturated "h = 0.2, seed rate" 0.2 seed --set output.interval=0.5
 fi
