@@ -1,10 +1,15 @@
 // LME shape functions, neighbour search and the reconnect phase (compute_shape_table).
 #include <benchmark/benchmark.h>
 #include <omp.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/lme.hpp"
@@ -158,6 +163,97 @@ void BM_ComputeShapeTable(benchmark::State& state) {
       points, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ComputeShapeTable)->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// CPU time of the calling thread [s] (on 1 thread robust to the load of a shared machine).
+double thread_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// One case of BM_ComputeShapeTableByMetric, built once and kept (so that many short interleaved
+// repetitions cost no set-up each): the block with nodes and points sheared to x = F X,
+// F = [[1, gamma_xy], [0, 1]], and the points' metric B = beta (F F^T)^-1 (read only for the
+// deformation and the elastic metric: they differ only in how phases 3 and 7 of the step update B;
+// compute_shape_table reads B alone).
+struct MetricCase {
+  LmeSettings settings = typical_settings();
+  Block block{100};
+  NeighbourSearch search{NeighbourSearch::Method::cell_list, settings.support_radius(),
+                         0.1 * settings.support_radius()};
+  otm::ShapeTable table;
+  double shift = 1e-3;
+
+  // One reconnect after moving the points by +-1e-3 h (warm start): its thread CPU time [s].
+  double reconnect() {
+    otm::Points& points = block.points;
+    for (std::size_t p = 0; p < points.count; ++p) points.x[p] += shift;
+    shift = -shift;
+    const double start = thread_seconds();
+    otm::compute_shape_table(points, block.nodes, search, settings, table);
+    const double seconds = thread_seconds() - start;
+    benchmark::DoNotOptimize(table.N.data());
+    return seconds;
+  }
+};
+
+MetricCase& metric_case(long metric, long gamma_xy) {
+  static std::map<std::pair<long, long>, std::unique_ptr<MetricCase>> cases;
+  std::unique_ptr<MetricCase>& c = cases[{metric, gamma_xy}];
+  if (!c) {
+    c = std::make_unique<MetricCase>();
+    c->settings.metric = static_cast<otm::LmeMetric>(metric);
+    const double g = static_cast<double>(gamma_xy);
+    otm::Nodes& nodes = c->block.nodes;
+    otm::Points& points = c->block.points;
+    for (std::size_t a = 0; a < nodes.count; ++a) nodes.x[a] += g * nodes.y[a];
+    for (std::size_t p = 0; p < points.count; ++p) points.x[p] += g * points.y[p];
+    const otm::Metric B =
+        otm::metric_of_stretch(c->settings.beta(), 1.0 + g * g, g, 1.0, 1.0, 0.0, 1.0);
+    points.metric_xx.assign(points.count, B.xx);
+    points.metric_xy.assign(points.count, B.xy);
+    points.metric_yy.assign(points.count, B.yy);
+    otm::compute_shape_table(points, nodes, c->search, c->settings, c->table);
+  }
+  return *c;
+}
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// The reconnect phase alone on the 100 x 100 cell block (1 thread, warm start as arg 0 above)
+// with the LME metric arg 0 (otm::LmeMetric: 0 isotropic, 1 deformation, 2 elastic), undeformed
+// or sheared to gamma_xy = arg 1: ns_cpu_per_point, the median over the calls of the thread CPU
+// time of compute_shape_table per point. The deformation and elastic cases reconnect the
+// isotropic case of the same gamma_xy alternately with their own (cpu_over_isotropic: the ratio
+// within the repetition).
+void BM_ComputeShapeTableByMetric(benchmark::State& state) {
+  omp_set_num_threads(1);
+  MetricCase& c = metric_case(state.range(0), state.range(1));
+  MetricCase* reference = state.range(0) == 0 ? nullptr : &metric_case(0, state.range(1));
+  std::vector<double> seconds, reference_seconds;
+  for (auto _ : state) {
+    seconds.push_back(c.reconnect());
+    if (reference) reference_seconds.push_back(reference->reconnect());
+  }
+  if (seconds.empty()) return;
+  const double points = static_cast<double>(c.block.points.count);
+  const char* names[] = {"isotropic", "deformation", "elastic"};
+  state.SetLabel(std::string(names[state.range(0)]) + ", gamma_xy " +
+                 std::to_string(state.range(1)));
+  state.counters["entries_per_point"] = static_cast<double>(c.table.entries()) / points;
+  state.counters["ns_cpu_per_point"] = 1e9 * median(seconds) / points;
+  if (reference) state.counters["cpu_over_isotropic"] = median(seconds) / median(reference_seconds);
+}
+BENCHMARK(BM_ComputeShapeTableByMetric)
+    ->ArgsProduct({{0, 1, 2}, {0, 1, 2}})
+    ->ArgNames({"metric", "gamma_xy"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.05)
+    ->Repetitions(15);
 
 // The serial transpose of the same table, for comparison with the whole phase.
 void BM_ShapeTableTranspose(benchmark::State& state) {
