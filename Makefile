@@ -5,7 +5,8 @@
 #   make run        build otmsoil only and run the default scene, the seismic embankment
 #                   (SCENE=input/xyz.json for another)
 #   make test       all tests (unit + coarse physics), via ctest
-#   make bench      Google Benchmark figures (ns per point-step, per phase, 1 and 2 threads)
+#   make bench      Google Benchmark figures (ns per point-step, per phase, 1 and 2 threads;
+#                   the three LME metrics side by side, undeformed and sheared, with their ratios)
 #   make scaling    the SCENE on 1 and 2 threads: wall time,
 #                   speedup, efficiency, identical probes
 #   make validate   validation runs and plots under validation/ (within 30 minutes)
