@@ -14,7 +14,8 @@ ratio itself, stepping the isotropic case alternately with its own (cpu_over_iso
 reconnect_over_isotropic), the ratio is the median of those, robust to the machine's load;
 otherwise (wall time of the whole step) the ratio of the medians. PASS/FAIL: the default metric
 (elastic) at most 1.3x isotropic undeformed and 1.6x at gamma_xy = 1, whole step in thread CPU
-time. Exit status 0 either way (a report, not a test); 1 if the figures are missing.
+time. Exit status 0 either way (a report, not a test), also when a --benchmark_filter left the
+metric figures out.
 """
 import json
 import re
@@ -54,8 +55,8 @@ def main():
         sys.exit(__doc__)
     context, runs = medians(sys.argv[1])
     if not runs:
-        print(f"bench_metric_table: no metric figures in {sys.argv[1]}")
-        return 1
+        print(f"bench_metric_table: no metric figures in {sys.argv[1]} (filtered out?)")
+        return 0
     reps = max((b.get("repetitions", 0) for b in runs.values()), default=0)
     print(f"\nLME metric cost, 1 thread: medians of {reps} interleaved repetitions, "
           "ns per point-step")
