@@ -175,7 +175,12 @@ void Probes::locate(Probe& p, const Model& m) const {
                      std::back_inserter(joined));
       p.used_nodes.swap(joined);
       if (!lme_at(x, y, n, p.used_nodes, m.lme, p.lambda, p.node_weight, nx, ny)) {
-        throw std::runtime_error("probe " + p.name + ": no LME shape functions at its position");
+        // On a boundary that the nodes no longer span as a straight edge (a crest corner
+        // under shaking) Newton may fail even so: the anchors' own weights N_a(X) interpolate
+        // at the same material position and always exist, so a probe never stops a run.
+        p.used_nodes = p.nodes;
+        p.node_weight = p.anchor;
+        p.lambda[0] = p.lambda[1] = 0.0;
       }
     }
   }
