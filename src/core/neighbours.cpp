@@ -130,7 +130,37 @@ struct NeighbourSearch::Impl {
   void query_cells(double qx, double qy, double radius2, std::vector<int>& out) const;
   void query_cells_ellipse(double qx, double qy, const Metric& metric, double level, double reach_x,
                            double reach_y, std::vector<int>& out) const;
+  template <class Inside>
+  void gather_cells(int ix0, int ix1, int iy0, int iy1, Inside inside, std::vector<int>& out) const;
 };
+
+// The nodes of cells ix0..ix1 x iy0..iy1 for which inside(x, y) holds at their current
+// positions, sorted. The cells of a row are contiguous in the bins: one segment a row,
+// compacted without branches (whether a candidate is kept is unpredictable).
+template <class Inside>
+void NeighbourSearch::Impl::gather_cells(int ix0, int ix1, int iy0, int iy1, Inside inside,
+                                         std::vector<int>& out) const {
+  std::size_t candidates = 0;
+  for (int row = iy0; row <= iy1; ++row) {
+    candidates +=
+        static_cast<std::size_t>(cell_offset[row * nx + ix1 + 1] - cell_offset[row * nx + ix0]);
+  }
+  out.resize(candidates);
+  int* kept = out.data();
+  std::size_t count = 0;
+  const int* ids = cell_nodes.data();
+  const double* cx = cell_x.data();
+  const double* cy = cell_y.data();
+  for (int row = iy0; row <= iy1; ++row) {
+    const int end = cell_offset[row * nx + ix1 + 1];
+    for (int k = cell_offset[row * nx + ix0]; k < end; ++k) {
+      kept[count] = ids[k];
+      count += inside(cx[k], cy[k]) ? 1 : 0;
+    }
+  }
+  out.resize(count);
+  sort_small(out);
+}
 
 void NeighbourSearch::Impl::build_cells(double radius, double skin) {
   const std::size_t n = x_built.size();
@@ -194,28 +224,9 @@ void NeighbourSearch::Impl::query_cells(double qx, double qy, double radius2,
   const int ix0 = std::max(ix - 1, 0), ix1 = std::min(ix + 1, nx - 1);
   const int iy0 = std::max(iy - 1, 0), iy1 = std::min(iy + 1, ny - 1);
   if (ix0 > ix1) return;
-  // Cells ix0..ix1 of a row are contiguous in the bins: three segments, compacted without
-  // branches (whether a candidate is kept is unpredictable).
-  std::size_t candidates = 0;
-  for (int row = iy0; row <= iy1; ++row) {
-    candidates +=
-        static_cast<std::size_t>(cell_offset[row * nx + ix1 + 1] - cell_offset[row * nx + ix0]);
-  }
-  out.resize(candidates);
-  int* kept = out.data();
-  std::size_t count = 0;
-  const int* ids = cell_nodes.data();
-  const double* cx = cell_x.data();
-  const double* cy = cell_y.data();
-  for (int row = iy0; row <= iy1; ++row) {
-    const int end = cell_offset[row * nx + ix1 + 1];
-    for (int k = cell_offset[row * nx + ix0]; k < end; ++k) {
-      kept[count] = ids[k];
-      count += squared_distance(cx[k], cy[k], qx, qy) <= radius2 ? 1 : 0;
-    }
-  }
-  out.resize(count);
-  sort_small(out);
+  gather_cells(
+      ix0, ix1, iy0, iy1,
+      [&](double px, double py) { return squared_distance(px, py, qx, qy) <= radius2; }, out);
 }
 
 void NeighbourSearch::Impl::query_cells_ellipse(double qx, double qy, const Metric& metric,
@@ -233,26 +244,9 @@ void NeighbourSearch::Impl::query_cells_ellipse(double qx, double qy, const Metr
   const int ix1 = static_cast<int>(std::min(hi_x, nx - 1.0));
   const int iy0 = static_cast<int>(std::max(lo_y, 0.0));
   const int iy1 = static_cast<int>(std::min(hi_y, ny - 1.0));
-  std::size_t candidates = 0;
-  for (int row = iy0; row <= iy1; ++row) {
-    candidates +=
-        static_cast<std::size_t>(cell_offset[row * nx + ix1 + 1] - cell_offset[row * nx + ix0]);
-  }
-  out.resize(candidates);
-  int* kept = out.data();
-  std::size_t count = 0;
-  const int* ids = cell_nodes.data();
-  const double* cx = cell_x.data();
-  const double* cy = cell_y.data();
-  for (int row = iy0; row <= iy1; ++row) {
-    const int end = cell_offset[row * nx + ix1 + 1];
-    for (int k = cell_offset[row * nx + ix0]; k < end; ++k) {
-      kept[count] = ids[k];
-      count += metric_distance(metric, cx[k], cy[k], qx, qy) <= level ? 1 : 0;
-    }
-  }
-  out.resize(count);
-  sort_small(out);
+  gather_cells(
+      ix0, ix1, iy0, iy1,
+      [&](double px, double py) { return metric_distance(metric, px, py, qx, qy) <= level; }, out);
 }
 
 NeighbourSearch::NeighbourSearch(Method method, double radius, double skin)

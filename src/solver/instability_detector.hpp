@@ -1,7 +1,7 @@
 // The local-instability detector of the time loop: a point whose volume change per step stays far
 // above its own recent scale, the sign of a point tangling with its neighbours or of a growing
-// unstable mode, caught before any value turns non-finite (README "Guards that report"). It fires
-// when
+// unstable mode, caught before any value turns non-finite (README "Guards that report").
+// It fires when
 //   |d ln J_p| > kFactor * rms_p + kFloor
 // on kPersistence consecutive steps, rms_p the root mean square of the point's d ln J over about
 // the last kWindow steps (an exponential moving average of the square, weight 1 / kWindow,
