@@ -129,8 +129,8 @@ void check_derived(const Scene& scene) {
   for (const Quantity* q : quantities) {
     const double value = q->of(d);
     if (acceptable(value)) continue;
-    const std::string what = "the " + std::string(q->name) + " = " + number(value) + " " +
-                             q->unit + "; allowed values for which it is finite and > 0";
+    const std::string what = "the " + std::string(q->name) + " = " + number(value) + " " + q->unit +
+                             "; allowed values for which it is finite and > 0";
     for (const Input& input : kInputs) {
       if (input.water && !scene.has_water) continue;
       Scene trial = materials;
