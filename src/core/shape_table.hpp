@@ -93,10 +93,14 @@ struct NodeGather {
   double ux = 0.0, uy = 0.0, wx = 0.0, wy = 0.0;
 };
 
-template <bool WithWater>
+// With Corrected, the corrected test-function gradients grad N_a + xi_a N_a
+// (core/integration_correction.hpp): adds (sum N S) xi_a and (sum N P) xi_a.
+template <bool WithWater, bool Corrected = false>
 inline NodeGather gather_of(const ShapeTable& s, std::size_t a, const double* sxx,
-                            const double* syy, const double* sxy, const double* p) {
+                            const double* syy, const double* sxy, const double* p,
+                            double xi_x = 0.0, double xi_y = 0.0) {
   NodeGather g;
+  double nsxx = 0.0, nsyy = 0.0, nsxy = 0.0, np = 0.0;
   for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
     const int e = s.node_entry[k], i = s.node_entry_point[k];
     const double nx = s.dNdx[e], ny = s.dNdy[e];
@@ -106,37 +110,21 @@ inline NodeGather gather_of(const ShapeTable& s, std::size_t a, const double* sx
       g.wx += p[i] * nx;
       g.wy += p[i] * ny;
     }
-  }
-  return g;
-}
-
-// The same with the corrected test-function gradients grad N_a + xi_a N_a
-// (core/integration_correction.hpp): adds (sum N S) xi_a and (sum N P) xi_a.
-template <bool WithWater>
-inline NodeGather corrected_gather_of(const ShapeTable& s, std::size_t a, const double* sxx,
-                                      const double* syy, const double* sxy, const double* p,
-                                      double xi_x, double xi_y) {
-  NodeGather g;
-  double nsxx = 0.0, nsyy = 0.0, nsxy = 0.0, np = 0.0;
-  for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
-    const int e = s.node_entry[k], i = s.node_entry_point[k];
-    const double nx = s.dNdx[e], ny = s.dNdy[e], n = s.N[e];
-    g.ux += sxx[i] * nx + sxy[i] * ny;
-    g.uy += sxy[i] * nx + syy[i] * ny;
-    nsxx += n * sxx[i];
-    nsyy += n * syy[i];
-    nsxy += n * sxy[i];
-    if constexpr (WithWater) {
-      g.wx += p[i] * nx;
-      g.wy += p[i] * ny;
-      np += n * p[i];
+    if constexpr (Corrected) {
+      const double n = s.N[e];
+      nsxx += n * sxx[i];
+      nsyy += n * syy[i];
+      nsxy += n * sxy[i];
+      if constexpr (WithWater) np += n * p[i];
     }
   }
-  g.ux += nsxx * xi_x + nsxy * xi_y;
-  g.uy += nsxy * xi_x + nsyy * xi_y;
-  if constexpr (WithWater) {
-    g.wx += np * xi_x;
-    g.wy += np * xi_y;
+  if constexpr (Corrected) {
+    g.ux += nsxx * xi_x + nsxy * xi_y;
+    g.uy += nsxy * xi_x + nsyy * xi_y;
+    if constexpr (WithWater) {
+      g.wx += np * xi_x;
+      g.wy += np * xi_y;
+    }
   }
   return g;
 }

@@ -470,9 +470,9 @@ bool accelerations_of(Model& m, double t, double dt) {
     const double* pv = WithWater ? m.pore_pressure_V.data() : nullptr;
     const NodeGather g =
         m.consistent_integration
-            ? corrected_gather_of<WithWater>(s, a, m.total_stress_xx_V.data(),
-                                             m.total_stress_yy_V.data(), m.total_stress_xy_V.data(),
-                                             pv, m.integration.xi_x[a], m.integration.xi_y[a])
+            ? gather_of<WithWater, true>(s, a, m.total_stress_xx_V.data(),
+                                         m.total_stress_yy_V.data(), m.total_stress_xy_V.data(), pv,
+                                         m.integration.xi_x[a], m.integration.xi_y[a])
             : gather_of<WithWater>(s, a, m.total_stress_xx_V.data(), m.total_stress_yy_V.data(),
                                    m.total_stress_xy_V.data(), pv);
     const double body_u = n.mass_mixture[a];

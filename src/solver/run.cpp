@@ -194,14 +194,16 @@ void check_initial_shape_functions(const Scene& scene, const Model& m) {
 
 Model prepare_model(const Scene& scene, Discretisation* mesh_out) {
   const MemoryLimit limit = memory_limit();
+  // A generated mesh is estimated before it is built; a mesh file only once it is read.
   const bool mesh_file = scene.geometry.type == GeometrySpec::Type::mesh_file;
   if (!mesh_file) check_memory(scene, estimate_memory(scene), limit);
   Discretisation mesh = discretise(scene.geometry, scene.file);
-  if (mesh_file)
+  if (mesh_file) {
     check_memory(scene,
                  estimate_memory(scene, static_cast<double>(mesh.node_x.size()),
                                  static_cast<double>(mesh.point_x.size())),
                  limit);
+  }
   for (std::size_t i = 0; i < scene.output.probes.size(); ++i) {
     const ProbeSpec& probe = scene.output.probes[i];
     const std::string key = "output.probes." + std::to_string(i);
@@ -326,15 +328,17 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                        why);
       };
       const int stiffest = m.shape.stiffest.point;
-      const std::string stiffest_point = stiffest < 0
-                                             ? std::string("no point")
-                                             : format("material point %d at (%.6g, %.6g)", stiffest,
-                                                      m.points.x[stiffest], m.points.y[stiffest]);
+      // Formatted only for the messages below, not every step.
+      const auto stiffest_point = [&] {
+        return stiffest < 0 ? std::string("no point")
+                            : format("material point %d at (%.6g, %.6g)", stiffest,
+                                     m.points.x[stiffest], m.points.y[stiffest]);
+      };
       if (!(free_dt >= kSmallestDtFraction * first_dt)) {
         unstable(
             format("the time step fell below %g of the first step's %.6g s, with the "
                    "largest LME gradients (tr J^-1) at %s: its support has degenerated",
-                   kSmallestDtFraction, first_dt, stiffest_point.c_str()));
+                   kSmallestDtFraction, first_dt, stiffest_point().c_str()));
       }
       smallest_dt_fraction = std::min(smallest_dt_fraction, free_dt / first_dt);
       if (free_dt < kLowDtFraction * first_dt && !low_dt) {
@@ -349,7 +353,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                        "otmsoil: warning: at step %ld (t = %.6g s) the time step %.6g s is below "
                        "%g of the first; the largest LME gradients are at %s "
                        "(summary.json low_dt)\n",
-                       m.step, m.time, free_dt, kLowDtFraction, stiffest_point.c_str());
+                       m.step, m.time, free_dt, kLowDtFraction, stiffest_point().c_str());
         }
       }
       const bool finite = explicit_step(m, step_dt, seconds);
