@@ -18,6 +18,8 @@ using otm::LmeSettings;
 
 using otm::test::grid;
 using otm::test::NodeSet;
+using otm::test::Shape;
+using otm::test::solve;
 
 NodeSet within(const NodeSet& all, double x, double y, double radius) {
   NodeSet s;
@@ -27,28 +29,6 @@ NodeSet within(const NodeSet& all, double x, double y, double radius) {
       s.y.push_back(all.y[a]);
     }
   }
-  return s;
-}
-
-struct Shape {
-  std::vector<double> N, dNdx, dNdy;
-  double lambda[2] = {0.0, 0.0};
-  int iterations = -1;
-};
-
-Shape solve(const NodeSet& nodes, double x, double y, const LmeSettings& settings,
-            const double* warm_start = nullptr) {
-  Shape s;
-  s.N.resize(nodes.x.size());
-  s.dNdx.resize(nodes.x.size());
-  s.dNdy.resize(nodes.x.size());
-  if (warm_start) {
-    s.lambda[0] = warm_start[0];
-    s.lambda[1] = warm_start[1];
-  }
-  s.iterations =
-      otm::lme_shape_functions(x, y, nodes.x.data(), nodes.y.data(), nodes.size(), settings,
-                               s.lambda, s.N.data(), s.dNdx.data(), s.dNdy.data());
   return s;
 }
 

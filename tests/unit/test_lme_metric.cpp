@@ -19,6 +19,8 @@ using otm::LmeSettings;
 using otm::Metric;
 using otm::test::grid;
 using otm::test::NodeSet;
+using otm::test::Shape;
+using otm::test::solve;
 
 Eigen::Matrix2d matrix(const Metric& b) {
   return (Eigen::Matrix2d() << b.xx, b.xy, b.xy, b.yy).finished();
@@ -43,24 +45,6 @@ NodeSet within_ellipse(const NodeSet& all, double x, double y, const Metric& b, 
       s.y.push_back(all.y[i]);
     }
   }
-  return s;
-}
-
-struct Shape {
-  std::vector<double> N, dNdx, dNdy;
-  double lambda[2] = {0.0, 0.0};
-  int iterations = -1;
-};
-
-Shape solve(const NodeSet& nodes, double x, double y, const LmeSettings& settings,
-            const Metric& b) {
-  Shape s;
-  s.N.resize(nodes.x.size());
-  s.dNdx.resize(nodes.x.size());
-  s.dNdy.resize(nodes.x.size());
-  s.iterations =
-      otm::lme_shape_functions(x, y, nodes.x.data(), nodes.y.data(), nodes.size(), settings, b,
-                               s.lambda, s.N.data(), s.dNdx.data(), s.dNdy.data());
   return s;
 }
 
