@@ -66,16 +66,16 @@ void run_steps(benchmark::State& state, bool dry) {
     explicit_step(m, dt, seconds);
     ++steps;
   }
-  const double point_steps = static_cast<double>(steps) * static_cast<double>(m.points.count);
+  const double point_steps = static_cast<double>(steps) * static_cast<double>(m.state.points.count);
   double total = 0.0;
   for (int k = 0; k < kPhaseCount; ++k) {
     state.counters[std::string("ns_") + kPhaseNames[k]] = 1e9 * seconds[k] / point_steps;
     total += seconds[k];
   }
   state.counters["ns_per_point_step"] = 1e9 * total / point_steps;
-  state.counters["points"] = static_cast<double>(m.points.count);
+  state.counters["points"] = static_cast<double>(m.state.points.count);
   state.counters["neighbours"] =
-      static_cast<double>(m.shape.entries()) / static_cast<double>(m.points.count);
+      static_cast<double>(m.state.shape.entries()) / static_cast<double>(m.state.points.count);
 }
 
 double median(std::vector<double> v) {
@@ -108,7 +108,7 @@ void BM_DryVersusSaturatedStep(benchmark::State& state) {
     wet_seconds.push_back(t1 - t0);
     dry_seconds.push_back(t2 - t1);
   }
-  const double points = static_cast<double>(wet.points.count);
+  const double points = static_cast<double>(wet.state.points.count);
   const double wet_ns = 1e9 * median(wet_seconds) / points;
   const double dry_ns = 1e9 * median(dry_seconds) / points;
   state.counters["ns_saturated"] = wet_ns;
@@ -157,7 +157,7 @@ void preshear(Model& m, double gamma_xy) {
   const double bxx = 1.0 + gamma_xy * gamma_xy, bxy = gamma_xy, byy = 1.0;  // F F^T
   const double inv_det = 1.0 / (bxx * byy - bxy * bxy);
   const Metric r = square_root(byy * inv_det, -bxy * inv_det, bxx * inv_det);
-  Points& p = m.points;
+  Points& p = m.state.points;
   for (std::size_t i = 0; i < p.count; ++i) {
     p.be_xx[i] = p.be_yy[i] = p.be_zz[i] = 1.0;
     p.be_xy[i] = 0.0;
@@ -216,7 +216,7 @@ void BM_ExplicitStepByMetric(benchmark::State& state) {
     }
   }
   if (cpu.empty()) return;
-  const double points = static_cast<double>(c.model.points.count);
+  const double points = static_cast<double>(c.model.state.points.count);
   const double point_steps = static_cast<double>(cpu.size()) * points;
   double total = 0.0;
   for (int k = 0; k < kPhaseCount; ++k) {
@@ -230,7 +230,7 @@ void BM_ExplicitStepByMetric(benchmark::State& state) {
     state.counters["reconnect_over_isotropic"] =
         seconds[kReconnect] / reference_seconds[kReconnect];
   }
-  state.counters["neighbours"] = static_cast<double>(c.model.shape.entries()) / points;
+  state.counters["neighbours"] = static_cast<double>(c.model.state.shape.entries()) / points;
   state.SetLabel(std::string(metric_name(static_cast<LmeMetric>(state.range(0)))) + ", gamma_xy " +
                  std::to_string(state.range(1)));
 }

@@ -34,8 +34,6 @@ void Nodes::resize(std::size_t n) {
     force[d].assign(n, 0.0);
     external_force[d].assign(n, 0.0);
     reaction[d].assign(n, 0.0);
-    constraint[d].assign(n, Constraint::free);
-    prescribed_index[d].assign(n, -1);
   }
 }
 

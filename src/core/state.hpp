@@ -42,10 +42,6 @@ struct Nodes {
   std::array<Array, 4> external_force;
   std::array<Array, 4> reaction;  // support force on prescribed dofs [N]
 
-  std::array<std::vector<Constraint>, 4> constraint;
-  std::array<std::vector<int>, 4>
-      prescribed_index;  // into Model::prescribed_velocities, -1 if none
-
   void resize(std::size_t n);
 };
 

@@ -34,14 +34,15 @@ struct Resultants {
 };
 
 Resultants resultants(const Model& m, long i, const Tensor2& f, double div_w) {
-  const Points& p = m.points;
+  const Points& p = m.state.points;
   const Tensor2 F{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]};
   const SymTensor b{p.be_xx[i], p.be_yy[i], p.be_zz[i], p.be_xy[i]};
-  const SymTensor tau = trial_kirchhoff_stress(m.material, f, F, b);
+  const SymTensor tau = trial_kirchhoff_stress(m.settings.material, f, F, b);
   const double J = p.J[i] * f.det();
   double pore = 0.0;
-  if (!m.dry) {
-    const double Q = storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
+  if (!m.settings.dry) {
+    const double Q = storage_modulus(p.porosity[i], m.settings.water_bulk_modulus,
+                                     m.settings.grain_bulk_modulus);
     pore = p.pore_pressure[i] - Q * (std::log(f.det()) + div_w);
   }
   const double V0 = p.volume0[i];
@@ -58,14 +59,14 @@ Resultants resultants(const Model& m, long i, const Tensor2& f, double div_w) {
 // correction xi varies with them.
 void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<Array, 4>& y,
                      StiffnessScratch& w) {
-  const ShapeTable& s = m.shape;
-  const Points& pt = m.points;
-  const Nodes& nodes = m.nodes;
+  const ShapeTable& s = m.state.shape;
+  const Points& pt = m.state.points;
+  const Nodes& nodes = m.state.nodes;
   const long np = static_cast<long>(pt.count), nn = static_cast<long>(nodes.count);
   const std::size_t entries = s.entries();
   for (Array* a : {&w.dN, &w.ddNdx, &w.ddNdy}) a->resize(entries);
   for (Array* a : {&w.dsxx, &w.dsyy, &w.dsxy, &w.dpv, &w.dvolume}) a->resize(pt.count);
-  const bool push_metric = m.lme.metric != LmeMetric::isotropic;
+  const bool push_metric = m.settings.lme.metric != LmeMetric::isotropic;
 #pragma omp parallel
   {
     std::vector<double> ddx, ddy;
@@ -74,7 +75,7 @@ void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<A
       const PointGradient g =
           point_gradient(s, i, x[kUx].data(), x[kUy].data(), x[kWx].data(), x[kWy].data());
       const double size = std::max({std::abs(g.xx), std::abs(g.xy), std::abs(g.yx), std::abs(g.yy),
-                                    m.dry ? 0.0 : std::abs(g.div_w)});
+                                    m.settings.dry ? 0.0 : std::abs(g.div_w)});
       double up_x = 0.0, up_y = 0.0;
       for (int e = s.offset[i]; e < s.offset[i + 1]; ++e) {
         up_x += s.N[e] * x[kUx][s.node[e]];
@@ -108,8 +109,8 @@ void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<A
         ddx[k] = up_x - x[kUx][a];
         ddy[k] = up_y - x[kUy][a];
       }
-      const Metric b = m.lme.metric == LmeMetric::isotropic
-                           ? Metric::isotropic(m.lme.beta())
+      const Metric b = m.settings.lme.metric == LmeMetric::isotropic
+                           ? Metric::isotropic(m.settings.lme.beta())
                            : Metric{pt.metric_xx[i], pt.metric_xy[i], pt.metric_yy[i]};
       Metric db{0.0, 0.0, 0.0};
       if (push_metric) {
@@ -123,12 +124,12 @@ void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<A
                         w.dN.data() + first, w.ddNdx.data() + first, w.ddNdy.data() + first);
     }
   }
-  const bool corrected = m.consistent_integration;
-  const IntegrationCorrection& c = m.integration;
+  const bool corrected = m.settings.consistent_integration;
+  const IntegrationCorrection& c = m.state.integration;
   if (corrected) {
     // delta xi_a = (delta b_a - sum (dV grad N + V d grad N) - xi_a sum (dV N + V dN)) / W_a.
     // delta b_a: the boundary integrals are linear in the node positions.
-    boundary_integrals(x[kUx], x[kUy], m.boundary_edges, w.dxi_x, w.dxi_y);
+    boundary_integrals(x[kUx], x[kUy], m.boundaries.boundary_edges, w.dxi_x, w.dxi_y);
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < nn; ++a) {
       double gx = 0.0, gy = 0.0, weight = 0.0, dweight = 0.0;
@@ -145,10 +146,10 @@ void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<A
       w.dxi_y[a] = weight > 0.0 ? c.bound[a] * (w.dxi_y[a] - gy - uy * dweight) / weight : 0.0;
     }
   }
-  const double* sxx = m.total_stress_xx_V.data();
-  const double* syy = m.total_stress_yy_V.data();
-  const double* sxy = m.total_stress_xy_V.data();
-  const double* pv = m.dry ? nullptr : m.pore_pressure_V.data();
+  const double* sxx = m.scratch.total_stress_xx_V.data();
+  const double* syy = m.scratch.total_stress_yy_V.data();
+  const double* sxy = m.scratch.total_stress_xy_V.data();
+  const double* pv = m.settings.dry ? nullptr : m.scratch.pore_pressure_V.data();
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
     double ux = 0.0, uy = 0.0, wx = 0.0, wy = 0.0;
@@ -195,16 +196,16 @@ namespace {
 
 // A dof that takes part in the eigenproblem; a dry model has no w dofs.
 bool is_free(const Model& m, int d, std::size_t a) {
-  const Nodes& n = m.nodes;
-  if (m.dry && d >= kWx) return false;
-  return n.constraint[d][a] != Constraint::prescribed && n.mass_mixture[a] > 0.0;
+  const Nodes& n = m.state.nodes;
+  if (m.settings.dry && d >= kWx) return false;
+  return !m.boundaries.prescribed(d, a) && n.mass_mixture[a] > 0.0;
 }
 
 constexpr int kLocalPowerIterations = 20;
 
 // omega_max^2 by `iterations` power iterations on x (warm start; left as the last iterate).
 double power_iterations(const Model& m, std::array<Array, 4>& x, int iterations) {
-  const Nodes& n = m.nodes;
+  const Nodes& n = m.state.nodes;
   const std::size_t nn = n.count;
   std::array<Array, 4> y;
   for (auto& v : y) v.assign(nn, 0.0);
@@ -276,7 +277,7 @@ double power_iterations(const Model& m, std::array<Array, 4>& x, int iterations)
 }  // namespace
 
 double CriticalTimeStep::estimate(const Model& m, int iterations, bool seed_at_stiffest_point) {
-  const std::size_t nn = m.nodes.count;
+  const std::size_t nn = m.state.nodes.count;
   if (vector_[0].size() != nn) {
     for (int d = 0; d < 4; ++d) {
       vector_[d].resize(nn);
@@ -289,11 +290,11 @@ double CriticalTimeStep::estimate(const Model& m, int iterations, bool seed_at_s
   // stiff local mode that the warm-started global iteration needs many more iterations to find.
   // A second iteration starts from that point's shape function gradients alone; both Rayleigh
   // quotients are lower bounds of omega_max^2, so the larger is kept.
-  const int p = m.shape.stiffest.point;
+  const int p = m.state.shape.stiffest.point;
   if (seed_at_stiffest_point && p >= 0) {
     std::array<Array, 4> x;
     for (auto& v : x) v.assign(nn, 0.0);
-    const ShapeTable& s = m.shape;
+    const ShapeTable& s = m.state.shape;
     for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
       const int a = s.node[e];
       x[kUx][a] = s.dNdx[e] + s.dNdy[e];

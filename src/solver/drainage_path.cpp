@@ -18,14 +18,13 @@ double distance_to_segment(double px, double py, double ax, double ay, double bx
 }  // namespace
 
 double longest_drainage_path(const Model& m, const Discretisation& mesh) {
-  const Nodes& n = m.nodes;
+  const Nodes& n = m.state.nodes;
   std::vector<std::array<int, 2>> drained;
   for (const auto& [name, boundary] : mesh.boundaries) {
     for (const auto& [a, b] : boundary.segments) {
       const double dx = n.x0[b] - n.x0[a], dy = n.y0[b] - n.y0[a];
       const int normal = std::abs(dy) >= std::abs(dx) ? kWx : kWy;  // normal (dy, -dx)
-      if (n.constraint[normal][a] != Constraint::prescribed &&
-          n.constraint[normal][b] != Constraint::prescribed)
+      if (!m.boundaries.prescribed(normal, a) && !m.boundaries.prescribed(normal, b))
         drained.push_back({a, b});
     }
   }

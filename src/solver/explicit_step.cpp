@@ -27,14 +27,14 @@ DofArrays dof_arrays(Nodes& n) {
 
 }  // namespace
 
-void predict(Nodes& nodes, const std::vector<PrescribedVelocity>& prescribed, double t, double dt,
-             int dof_count) {
+void predict(Nodes& nodes, const Boundaries& boundaries, double t, double dt, int dof_count) {
   const DofArrays a = dof_arrays(nodes);
   const long nn = static_cast<long>(nodes.count);
   for (int d = 0; d < dof_count; ++d) {
     Array &disp = *a.disp[d], &inc = *a.inc[d], &vel = *a.vel[d], &acc = *a.acc[d];
-    const auto& constraint = nodes.constraint[d];
-    const auto& index = nodes.prescribed_index[d];
+    const auto& constraint = boundaries.constraint[d];
+    const auto& index = boundaries.prescribed_index[d];
+    const auto& prescribed = boundaries.prescribed_velocities;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < nn; ++i) {
       if (constraint[i] == Constraint::prescribed) {
@@ -136,17 +136,19 @@ void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& 
   }
 }
 
-void update_pore_pressure_nodal(Model& m) {
-  Points& points = m.points;
-  const ShapeTable& s = m.shape;  // still the table of the configuration at the step start
-  const long np = static_cast<long>(points.count), nn = static_cast<long>(m.nodes.count);
+void update_pore_pressure_nodal(Points& points, const ShapeTable& s, const Settings& settings,
+                                Scratch& scratch) {
+  // s is still the table of the configuration at the step start.
+  const long np = static_cast<long>(points.count);
+  const long nn = static_cast<long>(scratch.node_pressure_increment.size());
   // The point increments dp = -Q(n) (d ln J + d div w), weighted by the point volume.
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
-    const double Q =
-        storage_modulus(points.porosity[p], m.water_bulk_modulus, m.grain_bulk_modulus);
-    m.pressure_increment_V[p] = -Q * (m.delta_ln_J[p] + m.delta_div_w[p]) * points.volume[p];
-    points.div_w[p] += m.delta_div_w[p];
+    const double Q = storage_modulus(points.porosity[p], settings.water_bulk_modulus,
+                                     settings.grain_bulk_modulus);
+    scratch.pressure_increment_V[p] =
+        -Q * (scratch.delta_ln_J[p] + scratch.delta_div_w[p]) * points.volume[p];
+    points.div_w[p] += scratch.delta_div_w[p];
   }
   // Nodal projection dp_a = sum N dp V / sum N V, gathered over the transpose in point order.
 #pragma omp parallel for schedule(static)
@@ -154,17 +156,17 @@ void update_pore_pressure_nodal(Model& m) {
     double weighted = 0.0, weight = 0.0;
     for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
       const int e = s.node_entry[k], i = s.node_entry_point[k];
-      weighted += s.N[e] * m.pressure_increment_V[i];
+      weighted += s.N[e] * scratch.pressure_increment_V[i];
       weight += s.N[e] * points.volume[i];
     }
-    m.node_pressure_increment[a] = weight > 0.0 ? weighted / weight : 0.0;
+    scratch.node_pressure_increment[a] = weight > 0.0 ? weighted / weight : 0.0;
   }
   // Interpolated back with the same shape functions: dp_p = sum N_a dp_a.
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
     double dp = 0.0;
     for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
-      dp += s.N[e] * m.node_pressure_increment[s.node[e]];
+      dp += s.N[e] * scratch.node_pressure_increment[s.node[e]];
     }
     points.pore_pressure[p] += dp;
   }
@@ -179,15 +181,15 @@ void update_permeability(Points& points, const PermeabilityLaw& law, double k0) 
   }
 }
 
-void reconnect(Model& m) {
-  compute_shape_table(m.points, m.nodes, m.search, m.lme, m.shape);
-  if (m.consistent_integration) {
-    integration_correction(m.shape, m.points.volume, m.nodes, m.boundary_edges, m.lme.spacing,
-                           m.integration);
+void reconnect(State& state, const Settings& settings, const Boundaries& boundaries) {
+  compute_shape_table(state.points, state.nodes, state.search, settings.lme, state.shape);
+  if (settings.consistent_integration) {
+    integration_correction(state.shape, state.points.volume, state.nodes, boundaries.boundary_edges,
+                           settings.lme.spacing, state.integration);
   }
-  if (!m.shape.extended_points.empty()) {
-    m.lme_extended_point_steps += static_cast<long>(m.shape.extended_points.size());
-    if (m.lme_first_extended_step < 0) m.lme_first_extended_step = m.step;
+  if (!state.shape.extended_points.empty()) {
+    state.lme_extended_point_steps += static_cast<long>(state.shape.extended_points.size());
+    if (state.lme_first_extended_step < 0) state.lme_first_extended_step = state.step;
   }
 }
 
@@ -195,22 +197,22 @@ namespace {
 
 // Dry single-phase run: the point mass is the dry mass (1 - n) rho_s V, and only the nodal mass
 // is lumped.
-void lump_dry_masses(Model& m) {
-  Points& p = m.points;
-  const long np = static_cast<long>(p.count), nn = static_cast<long>(m.nodes.count);
-  const double rho_s = m.solid_density;
+void lump_dry_masses(State& state, const Settings& settings, Scratch& scratch) {
+  Points& p = state.points;
+  const long np = static_cast<long>(p.count), nn = static_cast<long>(state.nodes.count);
+  const double rho_s = settings.solid_density;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < np; ++i) {
     p.density[i] = (1.0 - p.porosity[i]) * rho_s;
-    m.point_mass[i] = p.density[i] * p.volume[i];
+    scratch.point_mass[i] = p.density[i] * p.volume[i];
   }
-  const ShapeTable& s = m.shape;
-  Nodes& nodes = m.nodes;
+  const ShapeTable& s = state.shape;
+  Nodes& nodes = state.nodes;
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
     double mass = 0.0;
     for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
-      mass += s.N[s.node_entry[k]] * m.point_mass[s.node_entry_point[k]];
+      mass += s.N[s.node_entry[k]] * scratch.point_mass[s.node_entry_point[k]];
     }
     nodes.mass_mixture[a] = mass;
   }
@@ -218,35 +220,35 @@ void lump_dry_masses(Model& m) {
 
 }  // namespace
 
-void lump_masses(Model& m) {
-  if (m.dry) {
-    lump_dry_masses(m);
+void lump_masses(State& state, const Settings& settings, Scratch& scratch) {
+  if (settings.dry) {
+    lump_dry_masses(state, settings, scratch);
     return;
   }
-  Points& p = m.points;
-  const long np = static_cast<long>(p.count), nn = static_cast<long>(m.nodes.count);
-  const double rho_w = m.water_density, rho_s = m.solid_density;
+  Points& p = state.points;
+  const long np = static_cast<long>(p.count), nn = static_cast<long>(state.nodes.count);
+  const double rho_w = settings.water_density, rho_s = settings.solid_density;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < np; ++i) {
     const double n = p.porosity[i], V = p.volume[i];
     p.density[i] = mixture_density(n, rho_w, rho_s);
-    m.point_mass[i] = p.density[i] * V;
-    m.point_water_mass[i] = rho_w * V;
-    m.point_water_mass_over_n[i] = rho_w / n * V;
-    m.point_drag[i] = drag_coefficient(rho_w, p.permeability[i]) * V;
+    scratch.point_mass[i] = p.density[i] * V;
+    scratch.point_water_mass[i] = rho_w * V;
+    scratch.point_water_mass_over_n[i] = rho_w / n * V;
+    scratch.point_drag[i] = drag_coefficient(rho_w, p.permeability[i]) * V;
   }
-  const ShapeTable& s = m.shape;
-  Nodes& nodes = m.nodes;
+  const ShapeTable& s = state.shape;
+  Nodes& nodes = state.nodes;
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
     double mass = 0.0, water = 0.0, water_over_n = 0.0, drag = 0.0;
     for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
       const int e = s.node_entry[k], i = s.node_entry_point[k];
       const double N = s.N[e];
-      mass += N * m.point_mass[i];
-      water += N * m.point_water_mass[i];
-      water_over_n += N * m.point_water_mass_over_n[i];
-      drag += N * m.point_drag[i];
+      mass += N * scratch.point_mass[i];
+      water += N * scratch.point_water_mass[i];
+      water_over_n += N * scratch.point_water_mass_over_n[i];
+      drag += N * scratch.point_drag[i];
     }
     nodes.mass_mixture[a] = mass;
     nodes.mass_water[a] = water;
@@ -260,16 +262,15 @@ namespace {
 // Kirchhoff stress of point i: of F for the total model; for the state-based models the point
 // state advances by the step's incremental gradient, which is then consumed (reset to I), and
 // the plastic dissipation V0 tau : delta eps^p of the step is recorded.
-SymTensor point_kirchhoff_stress(Model& m, long i) {
-  Points& p = m.points;
-  if (!is_state_based(m.material))
-    return kirchhoff_stress(m.material, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]});
+SymTensor point_kirchhoff_stress(Points& p, const Material& material, Scratch& scratch, long i) {
+  if (!is_state_based(material))
+    return kirchhoff_stress(material, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]});
   const Tensor2 f{p.dFxx[i], p.dFxy[i], p.dFyx[i], p.dFyy[i]};
   PlasticState state{
       {p.be_xx[i], p.be_yy[i], p.be_zz[i], p.be_xy[i]}, p.cohesion[i], p.plastic_strain[i]};
   const SymTensor previous_b = state.elastic_b;
   ReturnMode mode = ReturnMode::elastic;
-  const SymTensor tau = advance_state(m.material, f, state, &mode);
+  const SymTensor tau = advance_state(material, f, state, &mode);
   p.be_xx[i] = state.elastic_b.xx;
   p.be_yy[i] = state.elastic_b.yy;
   p.be_zz[i] = state.elastic_b.zz;
@@ -288,23 +289,32 @@ SymTensor point_kirchhoff_stress(Model& m, long i) {
     const SymTensor plastic{e_tr.xx - e.xx, e_tr.yy - e.yy, e_tr.zz - e.zz, e_tr.xy - e.xy};
     dissipation = p.volume0[i] * double_contraction(tau, plastic);
   }
-  m.plastic_dissipation[i] = dissipation;
+  scratch.plastic_dissipation[i] = dissipation;
   return tau;
+}
+
+// V (sigma' - p I) and V p of point i for the gather of phase 8.
+void store_stress_resultants(const Points& p, long i, bool with_water, Scratch& scratch) {
+  const double V = p.volume[i], pw = p.pore_pressure[i];
+  scratch.total_stress_xx_V[i] = V * (p.sxx[i] - pw);
+  scratch.total_stress_yy_V[i] = V * (p.syy[i] - pw);
+  scratch.total_stress_xy_V[i] = V * p.sxy[i];
+  if (with_water) scratch.pore_pressure_V[i] = V * pw;
 }
 
 }  // namespace
 
-void effective_stress(Model& m) {
-  Points& p = m.points;
+void effective_stress(Points& p, const Settings& settings, Scratch& scratch) {
   const long np = static_cast<long>(p.count);
-  const bool with_water = !m.dry;
+  const bool with_water = !settings.dry;
   // The elastic metric follows b^e (lme_metric.hpp); for the total-F models b^e = F F^T, which
   // the push-forward of phase 3 already gives.
-  const bool elastic_metric = m.lme.metric == LmeMetric::elastic && is_state_based(m.material);
-  const double beta = m.lme.beta();
+  const bool elastic_metric =
+      settings.lme.metric == LmeMetric::elastic && is_state_based(settings.material);
+  const double beta = settings.lme.beta();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < np; ++i) {
-    const SymTensor tau = point_kirchhoff_stress(m, i);
+    const SymTensor tau = point_kirchhoff_stress(p, settings.material, scratch, i);
     if (elastic_metric) {
       const Metric b =
           metric_of_stretch(beta, p.be_xx[i], p.be_xy[i], p.be_yy[i], p.reference_stretch_xx[i],
@@ -318,21 +328,22 @@ void effective_stress(Model& m) {
     p.syy[i] = tau.yy * inv_J;
     p.szz[i] = tau.zz * inv_J;
     p.sxy[i] = tau.xy * inv_J;
-    const double V = p.volume[i], pw = p.pore_pressure[i];
-    m.total_stress_xx_V[i] = V * (p.sxx[i] - pw);
-    m.total_stress_yy_V[i] = V * (p.syy[i] - pw);
-    m.total_stress_xy_V[i] = V * p.sxy[i];
-    if (with_water) m.pore_pressure_V[i] = V * pw;
+    store_stress_resultants(p, i, with_water, scratch);
   }
+}
+
+void stress_resultants(const Points& points, bool with_water, Scratch& scratch) {
+  const long np = static_cast<long>(points.count);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < np; ++i) store_stress_resultants(points, i, with_water, scratch);
 }
 
 namespace {
 
 // Adds the total traction of every load and the prescribed boundary pore pressures to the
 // nodal forces (serial: boundary only, fixed order). Segment (a, b) has the body on its left.
-void boundary_forces(Model& m, double t) {
-  Nodes& n = m.nodes;
-  for (const TractionLoad& load : m.loads) {
+void boundary_forces(Nodes& n, const Boundaries& boundaries, double t) {
+  for (const TractionLoad& load : boundaries.loads) {
     const double scale = load.time_function(t);
     const double tx = load.traction[0] * scale, ty = load.traction[1] * scale;
     for (const auto& [a, b] : load.segments) {
@@ -346,7 +357,7 @@ void boundary_forces(Model& m, double t) {
     }
   }
   // -integral of p N n ds on a drained boundary (reference §6.4), fluid equation only.
-  for (const PorePressureBoundary& bc : m.pore_pressure_boundaries) {
+  for (const PorePressureBoundary& bc : boundaries.pore_pressure_boundaries) {
     for (const auto& [a, b] : bc.segments) {
       // The outward normal times the segment length is (dy, -dx).
       const double dx = n.x[b] - n.x[a], dy = n.y[b] - n.y[a];
@@ -361,13 +372,12 @@ void boundary_forces(Model& m, double t) {
 }
 
 // Lysmer-Kuhlemeyer dashpots at the predicted velocity, lumped to the segment ends
-// (serial: boundary only, fixed order); kept apart in m.dashpot_force for the energy balance.
-void dashpot_forces(Model& m) {
-  Nodes& n = m.nodes;
-  if (m.absorbing_boundaries.empty()) return;
-  std::fill(m.dashpot_force[0].begin(), m.dashpot_force[0].end(), 0.0);
-  std::fill(m.dashpot_force[1].begin(), m.dashpot_force[1].end(), 0.0);
-  for (const AbsorbingBoundary& bc : m.absorbing_boundaries) {
+// (serial: boundary only, fixed order); kept apart in scratch.dashpot_force for the energy balance.
+void dashpot_forces(Nodes& n, const Boundaries& boundaries, Scratch& scratch) {
+  if (boundaries.absorbing_boundaries.empty()) return;
+  std::fill(scratch.dashpot_force[0].begin(), scratch.dashpot_force[0].end(), 0.0);
+  std::fill(scratch.dashpot_force[1].begin(), scratch.dashpot_force[1].end(), 0.0);
+  for (const AbsorbingBoundary& bc : boundaries.absorbing_boundaries) {
     for (const auto& [a, b] : bc.segments) {
       const double dx = n.x[b] - n.x[a], dy = n.y[b] - n.y[a];
       const double length = std::hypot(dx, dy);
@@ -378,8 +388,8 @@ void dashpot_forces(Model& m) {
         const double fn = -0.5 * length * bc.normal_impedance * vn;
         const double ft = -0.5 * length * bc.shear_impedance * vt;
         const double fx = fn * ty + ft * tx, fy = -fn * tx + ft * ty;
-        m.dashpot_force[0][node] += fx;
-        m.dashpot_force[1][node] += fy;
+        scratch.dashpot_force[0][node] += fx;
+        scratch.dashpot_force[1][node] += fy;
         n.force[kUx][node] += fx;
         n.force[kUy][node] += fy;
       }
@@ -409,20 +419,20 @@ RowSolution solve_rows(double mass, double mw, double mww, double fu, double fw,
 // Tied pairs (scene "tied"): the 2x2 system of the pair's summed masses and forces, solved
 // once; both nodes get its accelerations, and their own drag force and reactions. Prescribed
 // components are shared by both nodes of a pair (build_model), so only the free ones change.
-void tied_accelerations(Model& m, double dt) {
-  Nodes& n = m.nodes;
-  const long pairs = static_cast<long>(m.tied_pairs.size());
-  const double gamma_drag = m.drag_gamma;
+void tied_accelerations(Nodes& n, const Settings& settings, const Boundaries& boundaries,
+                        Scratch& scratch, double dt) {
+  const long pairs = static_cast<long>(boundaries.tied_pairs.size());
+  const double gamma_drag = settings.drag_gamma;
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < pairs; ++k) {
-    const auto [a, b] = m.tied_pairs[k];
+    const auto [a, b] = boundaries.tied_pairs[k];
     for (int dir = 0; dir < 2; ++dir) {
       const int du = dir, dw = dir + 2;
       Array& acc_u = dir == 0 ? n.ax : n.ay;
       Array& acc_w = dir == 0 ? n.wax : n.way;
       const Array& wdot = dir == 0 ? n.wvx : n.wvy;
-      const bool u_prescribed = n.constraint[du][a] == Constraint::prescribed;
-      const bool w_prescribed = n.constraint[dw][a] == Constraint::prescribed;
+      const bool u_prescribed = boundaries.prescribed(du, a);
+      const bool w_prescribed = boundaries.prescribed(dw, a);
       if (u_prescribed && w_prescribed) continue;
       const double mass = n.mass_mixture[a] + n.mass_mixture[b];
       const double mw = n.mass_water[a] + n.mass_water[b];
@@ -436,7 +446,7 @@ void tied_accelerations(Model& m, double dt) {
         acc_u[node] = au;
         acc_w[node] = aw;
         const double drag_velocity = w_prescribed ? wdot[node] : wdot[node] + gamma_drag * dt * aw;
-        m.drag_force[dir][node] = n.drag[node] * drag_velocity;
+        scratch.drag_force[dir][node] = n.drag[node] * drag_velocity;
         n.reaction[du][node] =
             u_prescribed ? n.mass_mixture[node] * au + n.mass_water[node] * aw - n.force[du][node]
                          : 0.0;
@@ -457,24 +467,27 @@ namespace {
 // integral sigma' grad N and a_u = f_u / m per node and direction (solve_rows with m_w = 0 and
 // no w row).
 template <bool WithWater>
-bool accelerations_of(Model& m, double t, double dt) {
-  Nodes& n = m.nodes;
-  const ShapeTable& s = m.shape;
+bool accelerations_of(State& state, const Settings& settings, const Boundaries& boundaries,
+                      Scratch& scratch, double t, double dt) {
+  Nodes& n = state.nodes;
+  const ShapeTable& s = state.shape;
   const long nn = static_cast<long>(n.count);
-  const double base = base_acceleration_at(m, t);
-  const double gx = m.gravity[0] - base, gy = m.gravity[1];
+  const double base = base_acceleration_at(boundaries, t);
+  const double gx = boundaries.gravity[0] - base, gy = boundaries.gravity[1];
 
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
     // f_u = -integral (sigma' - p I) grad N, f_w = +integral p grad N (reference §6.4).
-    const double* pv = WithWater ? m.pore_pressure_V.data() : nullptr;
+    const double* pv = WithWater ? scratch.pore_pressure_V.data() : nullptr;
     const NodeGather g =
-        m.consistent_integration
-            ? gather_of<WithWater, true>(s, a, m.total_stress_xx_V.data(),
-                                         m.total_stress_yy_V.data(), m.total_stress_xy_V.data(), pv,
-                                         m.integration.xi_x[a], m.integration.xi_y[a])
-            : gather_of<WithWater>(s, a, m.total_stress_xx_V.data(), m.total_stress_yy_V.data(),
-                                   m.total_stress_xy_V.data(), pv);
+        settings.consistent_integration
+            ? gather_of<WithWater, true>(s, a, scratch.total_stress_xx_V.data(),
+                                         scratch.total_stress_yy_V.data(),
+                                         scratch.total_stress_xy_V.data(), pv,
+                                         state.integration.xi_x[a], state.integration.xi_y[a])
+            : gather_of<WithWater>(s, a, scratch.total_stress_xx_V.data(),
+                                   scratch.total_stress_yy_V.data(),
+                                   scratch.total_stress_xy_V.data(), pv);
     const double body_u = n.mass_mixture[a];
     n.external_force[kUx][a] = body_u * gx;
     n.external_force[kUy][a] = body_u * gy;
@@ -488,10 +501,10 @@ bool accelerations_of(Model& m, double t, double dt) {
       n.force[kWy][a] = body_w * gy + g.wy;
     }
   }
-  boundary_forces(m, t);
-  if (m.mass_damping > 0.0) {
+  boundary_forces(n, boundaries, t);
+  if (settings.mass_damping > 0.0) {
     // Mass-proportional damping -alpha M v at the predicted velocities (both equations).
-    const double alpha = m.mass_damping;
+    const double alpha = settings.mass_damping;
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < nn; ++a) {
       const double mass = n.mass_mixture[a], vx = n.vx[a], vy = n.vy[a];
@@ -501,22 +514,22 @@ bool accelerations_of(Model& m, double t, double dt) {
         const double f[4] = {alpha * (mass * vx + mw * wx), alpha * (mass * vy + mw * wy),
                              alpha * (mw * vx + mn * wx), alpha * (mw * vy + mn * wy)};
         for (int d = 0; d < 4; ++d) {
-          m.damping_force[d][a] = f[d];
+          scratch.damping_force[d][a] = f[d];
           n.force[d][a] -= f[d];
         }
       } else {
         const double f[2] = {alpha * mass * vx, alpha * mass * vy};
         for (int d = 0; d < 2; ++d) {
-          m.damping_force[d][a] = f[d];
+          scratch.damping_force[d][a] = f[d];
           n.force[d][a] -= f[d];
         }
       }
     }
   }
-  dashpot_forces(m);
+  dashpot_forces(n, boundaries, scratch);
 
   // Per node and direction: [m, m_w; m_w, m_n + g dt c] [a_u; a_w] = [f_u; f_w - c wdot_pred].
-  const double gamma_drag = m.drag_gamma;
+  const double gamma_drag = settings.drag_gamma;
   int non_finite = 0;
 #pragma omp parallel for schedule(static) reduction(| : non_finite)
   for (long a = 0; a < nn; ++a) {
@@ -527,7 +540,7 @@ bool accelerations_of(Model& m, double t, double dt) {
     for (int dir = 0; dir < 2; ++dir) {
       const int du = dir, dw = dir + 2;
       Array& acc_u = dir == 0 ? n.ax : n.ay;
-      const bool u_prescribed = n.constraint[du][a] == Constraint::prescribed;
+      const bool u_prescribed = boundaries.prescribed(du, a);
       const double fu = n.force[du][a];
       if constexpr (!WithWater) {
         // acc_u holds the prescribed value where prescribed; mww = 0: no w row.
@@ -540,7 +553,7 @@ bool accelerations_of(Model& m, double t, double dt) {
         Array& acc_w = dir == 0 ? n.wax : n.way;
         const double wdot_pred = dir == 0 ? n.wvx[a] : n.wvy[a];
         const double fw = n.force[dw][a] - c * wdot_pred;
-        const bool w_prescribed = n.constraint[dw][a] == Constraint::prescribed;
+        const bool w_prescribed = boundaries.prescribed(dw, a);
         const double mww = mn + gamma_drag * dt * c;
         // acc_u, acc_w hold the prescribed values where prescribed.
         const auto [au, aw] =
@@ -548,29 +561,31 @@ bool accelerations_of(Model& m, double t, double dt) {
         acc_u[a] = au;
         acc_w[a] = aw;
         const double drag_velocity = w_prescribed ? wdot_pred : wdot_pred + gamma_drag * dt * aw;
-        m.drag_force[dir][a] = c * drag_velocity;
+        scratch.drag_force[dir][a] = c * drag_velocity;
         n.reaction[du][a] = u_prescribed ? mass * au + mw * aw - fu : 0.0;
         n.reaction[dw][a] = w_prescribed ? mw * au + mn * aw + c * wdot_pred - n.force[dw][a] : 0.0;
         if (!std::isfinite(au) || !std::isfinite(aw)) non_finite |= 1;
       }
     }
   }
-  tied_accelerations(m, dt);
+  tied_accelerations(n, settings, boundaries, scratch, dt);
   return non_finite == 0;
 }
 
 }  // namespace
 
-bool accelerations(Model& m, double t, double dt) {
-  return m.dry ? accelerations_of<false>(m, t, dt) : accelerations_of<true>(m, t, dt);
+bool accelerations(State& state, const Settings& settings, const Boundaries& boundaries,
+                   Scratch& scratch, double t, double dt) {
+  return settings.dry ? accelerations_of<false>(state, settings, boundaries, scratch, t, dt)
+                      : accelerations_of<true>(state, settings, boundaries, scratch, t, dt);
 }
 
-void correct(Nodes& nodes, double dt, int dof_count) {
+void correct(Nodes& nodes, const Boundaries& boundaries, double dt, int dof_count) {
   const DofArrays a = dof_arrays(nodes);
   const long nn = static_cast<long>(nodes.count);
   for (int d = 0; d < dof_count; ++d) {
     Array &vel = *a.vel[d], &acc = *a.acc[d];
-    const auto& constraint = nodes.constraint[d];
+    const auto& constraint = boundaries.constraint[d];
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < nn; ++i) {
       if (constraint[i] != Constraint::prescribed) vel[i] += 0.5 * dt * acc[i];
@@ -578,47 +593,51 @@ void correct(Nodes& nodes, double dt, int dof_count) {
   }
 }
 
-bool explicit_step(Model& m, double dt, PhaseSeconds& seconds) {
-  const double t = m.time;
+bool explicit_step(State& state, const Settings& settings, const Boundaries& boundaries,
+                   Scratch& scratch, double dt, PhaseSeconds& seconds) {
+  const double t = state.time;
   auto timed = [&seconds](Phase phase, auto&& run) {
     const double start = omp_get_wtime();
     run();
     seconds[phase] += omp_get_wtime() - start;
   };
   bool finite = true;
-  const int dofs = m.dry ? 2 : 4;
-  timed(kPredict, [&] { predict(m.nodes, m.prescribed_velocities, t, dt, dofs); });
-  timed(kMove, [&] { move(m.nodes, m.points, m.shape); });
+  const int dofs = settings.dry ? 2 : 4;
+  timed(kPredict, [&] { predict(state.nodes, boundaries, t, dt, dofs); });
+  timed(kMove, [&] { move(state.nodes, state.points, state.shape); });
   timed(kDeform, [&] {
-    deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w, !m.dry, m.lme.metric);
+    deform(state.points, state.nodes, state.shape, scratch.delta_ln_J, scratch.delta_div_w,
+           !settings.dry, settings.lme.metric);
   });
-  if (!m.dry) {  // dry: p stays 0
+  if (!settings.dry) {  // dry: p stays 0
     timed(kPorePressure, [&] {
-      if (m.hold_pore_pressure) {
+      if (settings.hold_pore_pressure) {
         // drained settling of the geostatic stage: p held, the porosity follows J (deform)
-      } else if (m.nodal_pressure_smoothing) {
-        update_pore_pressure_nodal(m);
+      } else if (settings.nodal_pressure_smoothing) {
+        update_pore_pressure_nodal(state.points, state.shape, settings, scratch);
       } else {
-        update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
-                             m.grain_bulk_modulus);
+        update_pore_pressure(state.points, scratch.delta_ln_J, scratch.delta_div_w,
+                             settings.water_bulk_modulus, settings.grain_bulk_modulus);
       }
-      update_permeability(m.points, m.permeability_law, m.permeability0);
+      update_permeability(state.points, settings.permeability_law, settings.permeability0);
     });
   }
-  timed(kReconnect, [&] { reconnect(m); });
-  timed(kLumpMasses, [&] { lump_masses(m); });
-  timed(kEffectiveStress, [&] { effective_stress(m); });
-  timed(kAccelerations, [&] { finite = accelerations(m, t + dt, dt); });
-  timed(kCorrect, [&] { correct(m.nodes, dt, dofs); });
-  m.time = t + dt;
-  ++m.step;
+  timed(kReconnect, [&] { reconnect(state, settings, boundaries); });
+  timed(kLumpMasses, [&] { lump_masses(state, settings, scratch); });
+  timed(kEffectiveStress, [&] { effective_stress(state.points, settings, scratch); });
+  timed(kAccelerations,
+        [&] { finite = accelerations(state, settings, boundaries, scratch, t + dt, dt); });
+  timed(kCorrect, [&] { correct(state.nodes, boundaries, dt, dofs); });
+  state.time = t + dt;
+  ++state.step;
   return finite;
 }
 
-void initialise(Model& m) {
-  reconnect(m);
-  lump_masses(m);
-  effective_stress(m);
+void initialise(State& state, const Settings& settings, const Boundaries& boundaries,
+                Scratch& scratch) {
+  reconnect(state, settings, boundaries);
+  lump_masses(state, settings, scratch);
+  effective_stress(state.points, settings, scratch);
 }
 
 }  // namespace otm

@@ -39,10 +39,10 @@ double geostatic_K0(const Scene& scene) {
 }
 
 void set_hydrostatic_pore_pressure(Model& m, double water_table) {
-  Points& p = m.points;
-  const double g = std::hypot(m.gravity[0], m.gravity[1]);
+  Points& p = m.state.points;
+  const double g = std::hypot(m.boundaries.gravity[0], m.boundaries.gravity[1]);
   for (std::size_t i = 0; i < p.count; ++i) {
-    p.pore_pressure[i] = m.water_density * g * std::max(0.0, water_table - p.y[i]);
+    p.pore_pressure[i] = m.settings.water_density * g * std::max(0.0, water_table - p.y[i]);
     p.pore_pressure0[i] = p.pore_pressure[i];
   }
 }
@@ -81,22 +81,22 @@ void apply_k0_state(Model& m, const Scene& scene, const TopSurface& surface) {
   const GeostaticSpec& spec = *scene.geostatic;
   set_hydrostatic_pore_pressure(m, spec.water_table);
   const double K0 = geostatic_K0(scene), g = gravity_magnitude(scene);
-  const double rho_w = m.water_density;
-  Points& p = m.points;
+  const double rho_w = m.settings.water_density;
+  Points& p = m.state.points;
   for (std::size_t i = 0; i < p.count; ++i) {
-    const double rho = mixture_density(p.porosity[i], rho_w, m.solid_density);
+    const double rho = mixture_density(p.porosity[i], rho_w, m.settings.solid_density);
     const double y = p.y[i], top = std::max(surface.top_at(p.x[i]), y);
     // The part of the column below the water table is buoyant.
     const double submerged = std::max(0.0, std::min(top, spec.water_table) - y);
     const double vertical = rho * g * (top - y) - rho_w * g * submerged;
     const SymTensor tau{-K0 * vertical, -vertical, -K0 * vertical, 0.0};  // J = 1
-    const SymTensor b = elastic_b_for_stress(m.material, tau);
+    const SymTensor b = elastic_b_for_stress(m.settings.material, tau);
     p.be_xx[i] = b.xx;
     p.be_yy[i] = b.yy;
     p.be_zz[i] = b.zz;
     p.be_xy[i] = b.xy;
   }
-  reset_metric(p, m.lme);
+  reset_metric(p, m.settings.lme);
 }
 
 GeostaticSummary settle(Model& m, const Scene& scene, bool progress) {
@@ -104,7 +104,7 @@ GeostaticSummary settle(Model& m, const Scene& scene, bool progress) {
   GeostaticSummary summary;
   summary.K0 = geostatic_K0(scene);
   summary.water_table = spec.water_table;
-  Nodes& n = m.nodes;
+  const Nodes& n = m.state.nodes;
 
   // Minimum settling time: two drained P-wave transits of the body height.
   double y_min = std::numeric_limits<double>::infinity(), y_max = -y_min;
@@ -112,62 +112,66 @@ GeostaticSummary settle(Model& m, const Scene& scene, bool progress) {
     y_min = std::min(y_min, n.y[a]);
     y_max = std::max(y_max, n.y[a]);
   }
-  const double rho = mixture_density(scene.soil.porosity, m.water_density, m.solid_density);
+  const double rho =
+      mixture_density(scene.soil.porosity, m.settings.water_density, m.settings.solid_density);
   const double drained_speed =
       std::sqrt((scene.soil.lame_lambda + 2.0 * scene.soil.shear_modulus) / rho);
   summary.min_time = spec.min_time ? *spec.min_time
                                    : std::min(spec.max_time, 2.0 * (y_max - y_min) / drained_speed);
 
-  // Fluid off (w held), pore pressure held; gravity only.
-  const auto constraints = n.constraint;
-  const auto prescribed_index = n.prescribed_index;
-  const auto loads = m.loads;
-  const auto base = m.base_acceleration;
-  const double damping = m.mass_damping;
+  // The settling runs on boundaries and settings of its own: fluid off (w held), loads, base
+  // shaking and prescribed velocities off, pore pressure held, gravity only, mass damping on.
+  // The model's state and scratch move into the stage and back, also when a step throws.
+  Boundaries boundaries = m.boundaries;
   for (int d = 0; d < 4; ++d) {
     for (std::size_t a = 0; a < n.count; ++a) {
-      if (d >= kWx) n.constraint[d][a] = Constraint::prescribed;
-      n.prescribed_index[d][a] = -1;
+      if (d >= kWx) boundaries.constraint[d][a] = Constraint::prescribed;
+      boundaries.prescribed_index[d][a] = -1;
     }
   }
-  m.loads.clear();
-  m.base_acceleration.reset();
-  m.mass_damping = spec.settling_damping;
-  m.hold_pore_pressure = true;
+  boundaries.loads.clear();
+  boundaries.base_acceleration.reset();
+  Settings settings = m.settings;
+  settings.mass_damping = spec.settling_damping;
+  settings.hold_pore_pressure = true;
+  Model stage{std::move(m.state), std::move(boundaries), std::move(settings), std::move(m.scratch)};
+  struct Restore {
+    Model& owner;
+    Model& stage;
+    ~Restore() {
+      owner.state = std::move(stage.state);
+      owner.scratch = std::move(stage.scratch);
+    }
+  } restore{m, stage};
+  const Nodes& settling_nodes = stage.state.nodes;
 
-  initialise(m);
+  initialise(stage);
   CriticalTimeStep critical;
-  critical.estimate(m, kPowerIterations);
+  critical.estimate(stage, kPowerIterations);
   auto choose_dt = [&] {
     return scene.time.dt ? *scene.time.dt : scene.time.cfl * critical.last();
   };
   double dt = choose_dt();
   PhaseSeconds seconds{};
-  bool finite = accelerations(m, m.time, dt);
-  while (finite && m.time < spec.max_time * (1.0 - 1e-12)) {
-    if (m.step > 0 && m.step % scene.time.critical_dt_every == 0) {
-      critical.estimate(m, kUpdatePowerIterations);
+  const State& state = stage.state;
+  bool finite = accelerations(stage, state.time, dt);
+  while (finite && state.time < spec.max_time * (1.0 - 1e-12)) {
+    if (state.step > 0 && state.step % scene.time.critical_dt_every == 0) {
+      critical.estimate(stage, kUpdatePowerIterations);
       dt = choose_dt();
     }
-    finite = explicit_step(m, std::min(dt, spec.max_time - m.time), seconds);
-    summary.max_velocity = max_node_speed(n);
+    finite = explicit_step(stage, std::min(dt, spec.max_time - state.time), seconds);
+    summary.max_velocity = max_node_speed(settling_nodes);
     if (!std::isfinite(summary.max_velocity)) finite = false;
-    if (m.time >= summary.min_time && summary.max_velocity < spec.velocity_tolerance) {
+    if (state.time >= summary.min_time && summary.max_velocity < spec.velocity_tolerance) {
       summary.converged = true;
       break;
     }
   }
   summary.finite = finite;
-  summary.settling_steps = m.step;
-  summary.settling_time = m.time;
+  summary.settling_steps = state.step;
+  summary.settling_time = state.time;
   summary.dt = dt;
-
-  n.constraint = constraints;
-  n.prescribed_index = prescribed_index;
-  m.loads = loads;
-  m.base_acceleration = base;
-  m.mass_damping = damping;
-  m.hold_pore_pressure = false;
   if (progress) {
     std::fprintf(stderr,
                  "otmsoil: geostatic settling %s after %ld steps, t = %.4g s (minimum %.4g s), "
@@ -180,24 +184,25 @@ GeostaticSummary settle(Model& m, const Scene& scene, bool progress) {
 }
 
 void reset_to_settled(Model& m, const Scene& scene) {
-  Nodes& n = m.nodes;
+  Nodes& n = m.state.nodes;
   n.x0 = n.x;
   n.y0 = n.y;
   for (Array* a : {&n.ux, &n.uy, &n.wx, &n.wy, &n.vx, &n.vy, &n.wvx, &n.wvy, &n.ax, &n.ay, &n.wax,
                    &n.way, &n.dux, &n.duy, &n.dwx, &n.dwy}) {
     std::fill(a->begin(), a->end(), 0.0);
   }
-  for (Array& f : m.damping_force) std::fill(f.begin(), f.end(), 0.0);
-  for (Array& f : m.drag_force) std::fill(f.begin(), f.end(), 0.0);
+  for (Array& f : m.scratch.damping_force) std::fill(f.begin(), f.end(), 0.0);
+  for (Array& f : m.scratch.drag_force) std::fill(f.begin(), f.end(), 0.0);
 
-  Points& p = m.points;
+  Points& p = m.state.points;
   p.x0 = p.x;
   p.y0 = p.y;
   p.volume0 = p.volume;
   p.porosity0 = p.porosity;
   for (std::size_t i = 0; i < p.count; ++i) {
     // Keep sigma': with J = 1 from now on, tau must equal the settled Cauchy stress.
-    const SymTensor b = elastic_b_for_stress(m.material, {p.sxx[i], p.syy[i], p.szz[i], p.sxy[i]});
+    const SymTensor b =
+        elastic_b_for_stress(m.settings.material, {p.sxx[i], p.syy[i], p.szz[i], p.sxy[i]});
     p.be_xx[i] = b.xx;
     p.be_yy[i] = b.yy;
     p.be_zz[i] = b.zz;
@@ -208,11 +213,11 @@ void reset_to_settled(Model& m, const Scene& scene) {
     p.dFxy[i] = p.dFyx[i] = 0.0;
     p.div_w[i] = 0.0;
   }
-  reset_metric(p, m.lme);
-  std::fill(m.plastic_dissipation.begin(), m.plastic_dissipation.end(), 0.0);
+  reset_metric(p, m.settings.lme);
+  std::fill(m.scratch.plastic_dissipation.begin(), m.scratch.plastic_dissipation.end(), 0.0);
   set_hydrostatic_pore_pressure(m, scene.geostatic->water_table);
-  m.time = 0.0;
-  m.step = 0;
+  m.state.time = 0.0;
+  m.state.step = 0;
 }
 
 GeostaticSummary run_geostatic_stage(Model& m, const Scene& scene, const Discretisation& mesh,
@@ -222,7 +227,7 @@ GeostaticSummary run_geostatic_stage(Model& m, const Scene& scene, const Discret
     std::fprintf(stderr,
                  "otmsoil: geostatic stage: water table y = %g m, K0 = %.4g, K0 stress and "
                  "hydrostatic p0 at %zu points\n",
-                 scene.geostatic->water_table, geostatic_K0(scene), m.points.count);
+                 scene.geostatic->water_table, geostatic_K0(scene), m.state.points.count);
   }
   GeostaticSummary summary = settle(m, scene, progress);
   if (summary.converged) reset_to_settled(m, scene);

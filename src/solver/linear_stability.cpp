@@ -12,38 +12,39 @@ namespace otm {
 
 void forces_after_increment(Model& m, const Array& dux, const Array& duy, Array& fx, Array& fy,
                             ShapeTable* shape) {
-  const Nodes nodes = m.nodes;
-  const Points points = m.points;
-  const ShapeTable table = m.shape;
-  m.nodes.dux = dux;
-  m.nodes.duy = duy;
-  move(m.nodes, m.points, m.shape);
-  deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w, !m.dry, m.lme.metric);
-  reconnect(m);
-  lump_masses(m);
-  effective_stress(m);
-  accelerations(m, m.time, 1e-6);
-  fx = m.nodes.force[kUx];
-  fy = m.nodes.force[kUy];
-  if (shape) *shape = m.shape;
-  m.nodes = nodes;
-  m.points = points;
-  m.shape = table;
+  const Nodes nodes = m.state.nodes;
+  const Points points = m.state.points;
+  const ShapeTable table = m.state.shape;
+  m.state.nodes.dux = dux;
+  m.state.nodes.duy = duy;
+  move(m.state.nodes, m.state.points, m.state.shape);
+  deform(m.state.points, m.state.nodes, m.state.shape, m.scratch.delta_ln_J, m.scratch.delta_div_w,
+         !m.settings.dry, m.settings.lme.metric);
+  reconnect(m.state, m.settings, m.boundaries);
+  lump_masses(m.state, m.settings, m.scratch);
+  effective_stress(m.state.points, m.settings, m.scratch);
+  accelerations(m, m.state.time, 1e-6);
+  fx = m.state.nodes.force[kUx];
+  fy = m.state.nodes.force[kUy];
+  if (shape) *shape = m.state.shape;
+  m.state.nodes = nodes;
+  m.state.points = points;
+  m.state.shape = table;
 }
 
 LinearisedStep linearise_step(Model& m, double relative_step) {
-  if (!m.dry) throw std::invalid_argument("linearise_step: dry models only");
-  const Nodes& n = m.nodes;
+  if (!m.settings.dry) throw std::invalid_argument("linearise_step: dry models only");
+  const Nodes& n = m.state.nodes;
   // A tied pair moves as one: its second node is not a dof, and follows the first.
   std::vector<int> partner(n.count, -1);
-  for (const auto& [a, b] : m.tied_pairs) {
+  for (const auto& [a, b] : m.boundaries.tied_pairs) {
     partner[a] = b;
     partner[b] = -2;
   }
   LinearisedStep k;
   for (std::size_t a = 0; a < n.count; ++a) {
     for (int d = 0; d < 2; ++d) {
-      if (n.constraint[d][a] != Constraint::prescribed && partner[a] != -2) {
+      if (!m.boundaries.prescribed(d, a) && partner[a] != -2) {
         k.node.push_back(static_cast<int>(a));
         k.component.push_back(d);
       }
@@ -56,7 +57,7 @@ LinearisedStep linearise_step(Model& m, double relative_step) {
     const int a = k.node[i], b = partner[a];
     k.mass[i] = n.mass_mixture[a] + (b >= 0 ? n.mass_mixture[b] : 0.0);
   }
-  const double eps = relative_step * m.lme.spacing;
+  const double eps = relative_step * m.settings.lme.spacing;
   Array dux(n.count), duy(n.count), fx, fy;
   Eigen::VectorXd plus(dofs), minus(dofs);
   const auto run = [&](int j, double sign, Eigen::VectorXd& f) {
@@ -97,8 +98,8 @@ StepSpectrum spectrum(const LinearisedStep& k) {
 }
 
 void set_homogeneous_state(Model& m, const Tensor2& F) {
-  Nodes& n = m.nodes;
-  Points& p = m.points;
+  Nodes& n = m.state.nodes;
+  Points& p = m.state.points;
   for (std::size_t a = 0; a < n.count; ++a) {
     n.x[a] = F.xx * n.x0[a] + F.xy * n.y0[a];
     n.y[a] = F.yx * n.x0[a] + F.yy * n.y0[a];
@@ -107,7 +108,7 @@ void set_homogeneous_state(Model& m, const Tensor2& F) {
   // b = F F^T in plane.
   const double bxx = F.xx * F.xx + F.xy * F.xy, bxy = F.xx * F.yx + F.xy * F.yy,
                byy = F.yx * F.yx + F.yy * F.yy;
-  const Metric metric = metric_of_stretch(m.lme.beta(), bxx, bxy, byy, 1.0, 0.0, 1.0);
+  const Metric metric = metric_of_stretch(m.settings.lme.beta(), bxx, bxy, byy, 1.0, 0.0, 1.0);
   for (std::size_t i = 0; i < p.count; ++i) {
     p.x[i] = F.xx * p.x0[i] + F.xy * p.y0[i];
     p.y[i] = F.yx * p.x0[i] + F.yy * p.y0[i];
@@ -123,13 +124,13 @@ void set_homogeneous_state(Model& m, const Tensor2& F) {
     p.be_yy[i] = byy;
     p.be_zz[i] = 1.0;
     p.lambda_x[i] = p.lambda_y[i] = 0.0;
-    if (m.lme.metric != LmeMetric::isotropic) {
+    if (m.settings.lme.metric != LmeMetric::isotropic) {
       p.metric_xx[i] = metric.xx;
       p.metric_xy[i] = metric.xy;
       p.metric_yy[i] = metric.yy;
     }
   }
-  m.shape = ShapeTable{};
+  m.state.shape = ShapeTable{};
   initialise(m);
 }
 

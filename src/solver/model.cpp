@@ -86,30 +86,19 @@ double drag_gamma(SolverSpec::Drag drag) {
 
 }  // namespace
 
-double base_acceleration_at(const Model& m, double t) {
-  if (!m.base_acceleration) return 0.0;
-  return m.base_acceleration->amplitude * m.base_acceleration->time_function(t);
-}
-
-std::array<double, 2> point_velocity(const Model& m, std::size_t p) {
-  const ShapeTable& s = m.shape;
-  std::array<double, 2> v{0.0, 0.0};
-  for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
-    v[0] += s.N[e] * m.nodes.vx[s.node[e]];
-    v[1] += s.N[e] * m.nodes.vy[s.node[e]];
-  }
-  return v;
-}
-
 Model build_model(const Scene& scene, const Discretisation& mesh) {
   Model m;
   const std::size_t nn = mesh.node_x.size(), np = mesh.point_x.size();
 
-  m.nodes.resize(nn);
-  m.nodes.x = m.nodes.x0 = mesh.node_x;
-  m.nodes.y = m.nodes.y0 = mesh.node_y;
+  m.state.nodes.resize(nn);
+  for (int d = 0; d < 4; ++d) {
+    m.boundaries.constraint[d].assign(nn, Constraint::free);
+    m.boundaries.prescribed_index[d].assign(nn, -1);
+  }
+  m.state.nodes.x = m.state.nodes.x0 = mesh.node_x;
+  m.state.nodes.y = m.state.nodes.y0 = mesh.node_y;
 
-  Points& p = m.points;
+  Points& p = m.state.points;
   p.resize(np);
   p.x = p.x0 = mesh.point_x;
   p.y = p.y0 = mesh.point_y;
@@ -123,34 +112,37 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   p.pore_pressure.assign(np, scene.initial_pore_pressure);
   p.pore_pressure0 = p.pore_pressure;
 
-  m.lme.gamma = scene.lme.gamma;
-  m.lme.tolerance = scene.lme.tolerance;
-  m.lme.spacing = mesh.spacing;
-  m.lme.metric = scene.lme.metric;
-  m.consistent_integration = scene.solver.integration == SolverSpec::Integration::consistent;
-  if (m.consistent_integration) m.boundary_edges = boundary_edges(mesh.triangles);
-  reset_metric(p, m.lme);
-  const double radius = m.lme.support_radius();
-  m.search = NeighbourSearch(scene.lme.search == LmeSpec::Search::kd_tree
-                                 ? NeighbourSearch::Method::kd_tree
-                                 : NeighbourSearch::Method::cell_list,
-                             radius, scene.lme.skin * radius);
+  m.settings.lme.gamma = scene.lme.gamma;
+  m.settings.lme.tolerance = scene.lme.tolerance;
+  m.settings.lme.spacing = mesh.spacing;
+  m.settings.lme.metric = scene.lme.metric;
+  m.settings.consistent_integration =
+      scene.solver.integration == SolverSpec::Integration::consistent;
+  if (m.settings.consistent_integration)
+    m.boundaries.boundary_edges = boundary_edges(mesh.triangles);
+  reset_metric(p, m.settings.lme);
+  const double radius = m.settings.lme.support_radius();
+  m.state.search = NeighbourSearch(scene.lme.search == LmeSpec::Search::kd_tree
+                                       ? NeighbourSearch::Method::kd_tree
+                                       : NeighbourSearch::Method::cell_list,
+                                   radius, scene.lme.skin * radius);
 
-  m.material = make_material(scene.soil);
-  m.dry = !scene.has_water;
-  m.water_density = water_density;
-  if (const auto* dp = std::get_if<DruckerPrager>(&m.material)) p.cohesion.assign(np, dp->c0);
-  m.solid_density = scene.soil.solid_density;
-  m.water_bulk_modulus = scene.water.bulk_modulus;
-  m.grain_bulk_modulus = scene.soil.grain_bulk_modulus;
-  m.gravity = scene.gravity;
-  m.base_acceleration = scene.base_acceleration;
-  m.drag_gamma = drag_gamma(scene.solver.drag);
-  m.nodal_pressure_smoothing =
+  m.settings.material = make_material(scene.soil);
+  m.settings.dry = !scene.has_water;
+  m.settings.water_density = water_density;
+  if (const auto* dp = std::get_if<DruckerPrager>(&m.settings.material))
+    p.cohesion.assign(np, dp->c0);
+  m.settings.solid_density = scene.soil.solid_density;
+  m.settings.water_bulk_modulus = scene.water.bulk_modulus;
+  m.settings.grain_bulk_modulus = scene.soil.grain_bulk_modulus;
+  m.boundaries.gravity = scene.gravity;
+  m.boundaries.base_acceleration = scene.base_acceleration;
+  m.settings.drag_gamma = drag_gamma(scene.solver.drag);
+  m.settings.nodal_pressure_smoothing =
       scene.solver.pressure_smoothing == SolverSpec::PressureSmoothing::nodal;
-  m.permeability_law = scene.water.permeability_law;
-  m.permeability0 = scene.water.permeability;
-  m.mass_damping = scene.solver.mass_damping;
+  m.settings.permeability_law = scene.water.permeability_law;
+  m.settings.permeability0 = scene.water.permeability;
+  m.settings.mass_damping = scene.solver.mass_damping;
 
   for (const auto& [name, bc] : scene.boundaries) {
     const BoundaryMesh& boundary = mesh.boundaries.at(name);
@@ -159,19 +151,19 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
       if (c.kind == ComponentBC::Kind::free) continue;
       int index = -1;  // fixed
       if (c.kind == ComponentBC::Kind::velocity) {
-        index = static_cast<int>(m.prescribed_velocities.size());
-        m.prescribed_velocities.push_back({c.velocity, c.time_function});
+        index = static_cast<int>(m.boundaries.prescribed_velocities.size());
+        m.boundaries.prescribed_velocities.push_back({c.velocity, c.time_function});
       }
       for (int a : boundary.nodes) {
         // Where boundaries meet, a fixed component wins over a prescribed velocity.
-        const bool already_fixed = m.nodes.constraint[d][a] == Constraint::prescribed &&
-                                   m.nodes.prescribed_index[d][a] == -1;
-        m.nodes.constraint[d][a] = Constraint::prescribed;
-        if (!already_fixed) m.nodes.prescribed_index[d][a] = index;
+        const bool already_fixed = m.boundaries.constraint[d][a] == Constraint::prescribed &&
+                                   m.boundaries.prescribed_index[d][a] == -1;
+        m.boundaries.constraint[d][a] = Constraint::prescribed;
+        if (!already_fixed) m.boundaries.prescribed_index[d][a] = index;
       }
     }
     if (bc.pore_pressure && *bc.pore_pressure != 0.0) {
-      m.pore_pressure_boundaries.push_back({boundary.segments, *bc.pore_pressure});
+      m.boundaries.pore_pressure_boundaries.push_back({boundary.segments, *bc.pore_pressure});
     }
     if (bc.absorbing) {
       // Impedances of the initial mixture; undrained P speed, as the low-permeability
@@ -184,7 +176,7 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
                                              scene.soil.grain_bulk_modulus)
                            : 0.0;
       const double D = scene.soil.lame_lambda + 2.0 * scene.soil.shear_modulus;
-      m.absorbing_boundaries.push_back(
+      m.boundaries.absorbing_boundaries.push_back(
           {boundary.segments, std::sqrt(rho * (D + Q)), std::sqrt(rho * scene.soil.shear_modulus)});
     }
   }
@@ -201,8 +193,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
         tied[a] = 1;
       }
       for (int d = 0; d < 4; ++d) {
-        auto& c = m.nodes.constraint[d];
-        auto& index = m.nodes.prescribed_index[d];
+        auto& c = m.boundaries.constraint[d];
+        auto& index = m.boundaries.prescribed_index[d];
         const auto [a, b] = pair;
         if (c[a] != Constraint::prescribed && c[b] != Constraint::prescribed) continue;
         const bool fixed = (c[a] == Constraint::prescribed && index[a] == -1) ||
@@ -211,29 +203,15 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
         c[a] = c[b] = Constraint::prescribed;
         index[a] = index[b] = shared;
       }
-      m.tied_pairs.push_back(pair);
+      m.boundaries.tied_pairs.push_back(pair);
     }
   }
   for (const LoadSpec& load : scene.loads) {
-    m.loads.push_back(
+    m.boundaries.loads.push_back(
         {mesh.boundaries.at(load.boundary).segments, load.traction, load.time_function});
   }
 
-  for (Array* a :
-       {&m.delta_ln_J, &m.delta_div_w, &m.point_mass, &m.point_water_mass,
-        &m.point_water_mass_over_n, &m.point_drag, &m.total_stress_xx_V, &m.total_stress_yy_V,
-        &m.total_stress_xy_V, &m.pore_pressure_V, &m.plastic_dissipation}) {
-    a->assign(np, 0.0);
-  }
-  m.drag_force[0].assign(nn, 0.0);
-  m.drag_force[1].assign(nn, 0.0);
-  if (m.nodal_pressure_smoothing) {
-    m.pressure_increment_V.assign(np, 0.0);
-    m.node_pressure_increment.assign(nn, 0.0);
-  }
-  for (Array& f : m.damping_force) f.assign(nn, 0.0);
-  m.dashpot_force[0].assign(nn, 0.0);
-  m.dashpot_force[1].assign(nn, 0.0);
+  m.scratch.resize(np, nn, m.settings.nodal_pressure_smoothing);
   return m;
 }
 

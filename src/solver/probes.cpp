@@ -117,11 +117,11 @@ Probes::Probes(const Scene& scene, const Model& m, const Discretisation& mesh) {
       p.interpolate = false;
     } else if (p.interpolate) {
       // Anchors: the LME functions at the point in the meshed configuration.
-      brute_force_neighbours(m.nodes.x, m.nodes.y, p.point[0], p.point[1], m.lme.support_radius(),
-                             near);
+      brute_force_neighbours(m.state.nodes.x, m.state.nodes.y, p.point[0], p.point[1],
+                             m.settings.lme.support_radius(), near);
       double lambda[2] = {0.0, 0.0};
-      if (!lme_at(p.point[0], p.point[1], m.nodes, near, m.lme, lambda, p.anchor, scratch_x_,
-                  scratch_y_)) {
+      if (!lme_at(p.point[0], p.point[1], m.state.nodes, near, m.settings.lme, lambda, p.anchor,
+                  scratch_x_, scratch_y_)) {
         throw std::runtime_error("probe " + p.name +
                                  ": no LME shape functions at its point (outside the nodes)");
       }
@@ -135,9 +135,9 @@ Probes::Probes(const Scene& scene, const Model& m, const Discretisation& mesh) {
       p.where = is_node_field(p.field) ? Probe::Where::node : Probe::Where::point;
     } else if (spec.field == "u" || spec.field == "w") {
       p.where = Probe::Where::node;
-      p.index = nearest(m.nodes.x0, m.nodes.y0, spec.point[0], spec.point[1]);
+      p.index = nearest(m.state.nodes.x0, m.state.nodes.y0, spec.point[0], spec.point[1]);
     } else {
-      p.index = nearest(m.points.x0, m.points.y0, spec.point[0], spec.point[1]);
+      p.index = nearest(m.state.points.x0, m.state.points.y0, spec.point[0], spec.point[1]);
     }
     probes_.push_back(std::move(p));
   }
@@ -154,7 +154,7 @@ Probes::Probes(const Scene& scene, const Model& m, const Discretisation& mesh) {
 }
 
 void Probes::locate(Probe& p, const Model& m) const {
-  const Nodes& n = m.nodes;
+  const Nodes& n = m.state.nodes;
   double x = 0.0, y = 0.0;
   for (std::size_t k = 0; k < p.nodes.size(); ++k) {
     x += p.anchor[k] * n.x[p.nodes[k]];
@@ -162,19 +162,19 @@ void Probes::locate(Probe& p, const Model& m) const {
   }
   p.position = {x, y};
   if (is_point_field(p.field)) {
-    p.fit = fit_points(m.points, x, y, kFitWidth * m.lme.support_radius(),
-                       m.lme.beta() / (kFitWidth * kFitWidth));
+    p.fit = fit_points(m.state.points, x, y, kFitWidth * m.settings.lme.support_radius(),
+                       m.settings.lme.beta() / (kFitWidth * kFitWidth));
   } else if (is_node_field(p.field)) {
     std::vector<double> nx, ny;
-    m.search.query(x, y, p.used_nodes);
-    if (!lme_at(x, y, n, p.used_nodes, m.lme, p.lambda, p.node_weight, nx, ny)) {
+    m.state.search.query(x, y, p.used_nodes);
+    if (!lme_at(x, y, n, p.used_nodes, m.settings.lme, p.lambda, p.node_weight, nx, ny)) {
       // x = sum N(X) x_a lies in the hull of the anchors' current positions: as the
       // reconnect fallback of a distorted point, join them to the radius neighbours.
       std::vector<int> joined;
       std::set_union(p.used_nodes.begin(), p.used_nodes.end(), p.nodes.begin(), p.nodes.end(),
                      std::back_inserter(joined));
       p.used_nodes.swap(joined);
-      if (!lme_at(x, y, n, p.used_nodes, m.lme, p.lambda, p.node_weight, nx, ny)) {
+      if (!lme_at(x, y, n, p.used_nodes, m.settings.lme, p.lambda, p.node_weight, nx, ny)) {
         // On a boundary that the nodes no longer span as a straight edge (a crest corner
         // under shaking) Newton may fail even so: the anchors' own weights N_a(X) interpolate
         // at the same material position and always exist, so a probe never stops a run.
@@ -188,8 +188,8 @@ void Probes::locate(Probe& p, const Model& m) const {
 
 void Probes::sample(const Model& m, std::vector<double>& out) {
   out.clear();
-  const Points& pt = m.points;
-  const Nodes& n = m.nodes;
+  const Points& pt = m.state.points;
+  const Nodes& n = m.state.nodes;
   for (Probe& p : probes_) {
     if (p.interpolate) locate(p, m);
     const std::size_t i = p.index;
@@ -231,7 +231,7 @@ void Probes::sample(const Model& m, std::vector<double>& out) {
         out.push_back(at_node(n.vx));
         out.push_back(at_node(n.vy));
       } else {
-        const auto v = point_velocity(m, i);
+        const auto v = point_velocity(m.state, i);
         out.push_back(v[0]);
         out.push_back(v[1]);
       }
@@ -250,7 +250,7 @@ void Probes::sample(const Model& m, std::vector<double>& out) {
       out.push_back(at_node(n.wx));
       out.push_back(at_node(n.wy));
     } else if (p.field == "base_acceleration") {
-      out.push_back(base_acceleration_at(m, m.time));
+      out.push_back(base_acceleration_at(m.boundaries, m.state.time));
     } else if (p.field == "reaction") {
       double rx = 0.0, ry = 0.0;
       for (int a : p.nodes) {
@@ -283,18 +283,18 @@ nlohmann::ordered_json Probes::summary(const Model& m) const {
     j["point"] = pair(p.point[0], p.point[1]);
     if (!p.interpolate) {
       const bool node = p.where == Probe::Where::node;
-      const Array& x0 = node ? m.nodes.x0 : m.points.x0;
-      const Array& y0 = node ? m.nodes.y0 : m.points.y0;
-      const Array& x = node ? m.nodes.x : m.points.x;
-      const Array& y = node ? m.nodes.y : m.points.y;
+      const Array& x0 = node ? m.state.nodes.x0 : m.state.points.x0;
+      const Array& y0 = node ? m.state.nodes.y0 : m.state.points.y0;
+      const Array& x = node ? m.state.nodes.x : m.state.points.x;
+      const Array& y = node ? m.state.nodes.y : m.state.points.y;
       j[node ? "node" : "material_point"] = p.index;
       j["position0"] = pair(x0[p.index], y0[p.index]);
       j["position"] = pair(x[p.index], y[p.index]);
     } else {
       double x0 = 0.0, y0 = 0.0;
       for (std::size_t k = 0; k < p.nodes.size(); ++k) {
-        x0 += p.anchor[k] * m.nodes.x0[p.nodes[k]];
-        y0 += p.anchor[k] * m.nodes.y0[p.nodes[k]];
+        x0 += p.anchor[k] * m.state.nodes.x0[p.nodes[k]];
+        y0 += p.anchor[k] * m.state.nodes.y0[p.nodes[k]];
       }
       j["position0"] = pair(x0, y0);
       j["position"] = pair(p.position[0], p.position[1]);

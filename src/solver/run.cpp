@@ -60,23 +60,23 @@ class Frames {
   }
 
   void write(const Model& m) {
-    const Points& p = m.points;
-    const Nodes& n = m.nodes;
+    const Points& p = m.state.points;
+    const Nodes& n = m.state.nodes;
     const std::size_t np = p.count;
     for (std::size_t i = 0; i < np; ++i) {
       dx_[i] = p.x[i] - p.x0[i];
       dy_[i] = p.y[i] - p.y0[i];
-      const auto v = point_velocity(m, i);
+      const auto v = point_velocity(m.state, i);
       vx_[i] = v[0];
       vy_[i] = v[1];
       excess_[i] = p.pore_pressure[i] - p.pore_pressure0[i];
-      anisotropy_[i] = m.lme.metric == LmeMetric::isotropic
+      anisotropy_[i] = m.settings.lme.metric == LmeMetric::isotropic
                            ? 1.0
                            : Metric{p.metric_xx[i], p.metric_xy[i], p.metric_yy[i]}.anisotropy();
     }
     const double* z = zero_.data();
     points_.write(
-        m.time, np, p.x.data(), p.y.data(),
+        m.state.time, np, p.x.data(), p.y.data(),
         {{"displacement", {dx_.data(), dy_.data(), z}},
          {"velocity", {vx_.data(), vy_.data(), z}},
          {"effective_stress",
@@ -89,7 +89,7 @@ class Frames {
          {"plastic_strain", {p.plastic_strain.data()}},
          {"cohesion", {p.cohesion.data()}},
          {"metric_anisotropy", {anisotropy_.data()}}});
-    nodes_.write(m.time, n.count, n.x.data(), n.y.data(),
+    nodes_.write(m.state.time, n.count, n.x.data(), n.y.data(),
                  {{"u", {n.ux.data(), n.uy.data(), z}},
                   {"w", {n.wx.data(), n.wy.data(), z}},
                   {"velocity_u", {n.vx.data(), n.vy.data(), z}},
@@ -173,14 +173,14 @@ void require_mesh_boundary(const Scene& scene, const Discretisation& mesh, const
 // is written: a failure there is the input's (an LME locality or a mesh the points cannot be
 // solved on), so a SceneError naming lme.gamma and the geometry rather than a stopped run.
 void check_initial_shape_functions(const Scene& scene, const Model& m) {
-  Points points = m.points;
-  NeighbourSearch search(scene.lme.search == LmeSpec::Search::kd_tree
-                             ? NeighbourSearch::Method::kd_tree
-                             : NeighbourSearch::Method::cell_list,
-                         m.lme.support_radius(), scene.lme.skin * m.lme.support_radius());
+  Points points = m.state.points;
+  NeighbourSearch search(
+      scene.lme.search == LmeSpec::Search::kd_tree ? NeighbourSearch::Method::kd_tree
+                                                   : NeighbourSearch::Method::cell_list,
+      m.settings.lme.support_radius(), scene.lme.skin * m.settings.lme.support_radius());
   ShapeTable table;
   try {
-    compute_shape_table(points, m.nodes, search, m.lme, table);
+    compute_shape_table(points, m.state.nodes, search, m.settings.lme, table);
   } catch (const LmeFailure& e) {
     throw SceneError(scene.file + ": lme.gamma: " + format("%.15g", scene.lme.gamma) +
                      " with geometry.spacing " + format("%.15g", scene.geometry.spacing) + ": " +
@@ -241,7 +241,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   Probes probes(scene, m, mesh);
   CsvTable probe_table(dir + "/probes.csv", probes.columns());
   std::unique_ptr<Frames> frames;
-  if (scene.output.vtu) frames = std::make_unique<Frames>(dir, mesh, m.points.count, m.nodes.count);
+  if (scene.output.vtu)
+    frames = std::make_unique<Frames>(dir, mesh, m.state.points.count, m.state.nodes.count);
 
   CriticalTimeStep critical;
   EnergyMonitor energy;
@@ -265,7 +266,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   };
   auto write_probes = [&]() {
     probes.sample(m, values);
-    probe_table.row(m.time, values);
+    probe_table.row(m.state.time, values);
   };
 
   const double tiny_energy = 1e-30;
@@ -285,11 +286,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     }
     initialise(m);
     critical.estimate(m, kFirstPowerIterations, true);
-    Array J_at_estimate = m.points.J;
-    double metric_at_estimate = m.shape.stiffest.inverse_metric_trace;
+    Array J_at_estimate = m.state.points.J;
+    double metric_at_estimate = m.state.shape.stiffest.inverse_metric_trace;
     dt = choose_dt();
     first_dt = dt;
-    if (!accelerations(m, m.time, dt)) throw Unstable("non-finite initial accelerations");
+    if (!accelerations(m, m.state.time, dt)) throw Unstable("non-finite initial accelerations");
     energy.start(m);
     if (options.observer) options.observer(m);
     write_probes();
@@ -298,41 +299,42 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     double next_frame_time = scene.output.interval;
     const long max_steps = scene.time.max_steps ? *scene.time.max_steps : -1;
     const double loop_start = omp_get_wtime();
-    while (m.time < scene.time.end * (1.0 - 1e-12) && (max_steps < 0 || m.step < max_steps)) {
+    while (m.state.time < scene.time.end * (1.0 - 1e-12) &&
+           (max_steps < 0 || m.state.step < max_steps)) {
       const bool volume_changed =
-          m.step % kEnergyCheckEvery == 0 &&
-          largest_relative_change(m.points.J, J_at_estimate) > kVolumeChangeForNewDt;
+          m.state.step % kEnergyCheckEvery == 0 &&
+          largest_relative_change(m.state.points.J, J_at_estimate) > kVolumeChangeForNewDt;
       // Where the points distort (a point nearing the edge of its neighbours' hull, as beside
       // a footing edge) the LME gradients, and omega_max with them, can grow within a few
       // steps: a critical dt 10 steps old let the drained footing at h = 0.15 m blow up. The
       // largest tr J^-1 of the points (shape_table.hpp) tracks that growth every step: dt
       // shrinks with it, and a growth by kMetricGrowthForNewDt calls a new estimate.
-      const double metric = m.shape.stiffest.inverse_metric_trace;
+      const double metric = m.state.shape.stiffest.inverse_metric_trace;
       const bool stiffened = metric > kMetricGrowthForNewDt * metric_at_estimate;
-      if (m.step > 0 &&
-          (m.step % scene.time.critical_dt_every == 0 || volume_changed || stiffened)) {
+      if (m.state.step > 0 &&
+          (m.state.step % scene.time.critical_dt_every == 0 || volume_changed || stiffened)) {
         critical.estimate(m, stiffened ? kStiffenedPowerIterations : kUpdatePowerIterations,
                           stiffened);
-        J_at_estimate = m.points.J;
+        J_at_estimate = m.state.points.J;
         metric_at_estimate = metric;
         dt = choose_dt();
       }
       const double dt_scale =
           metric > metric_at_estimate ? std::sqrt(metric_at_estimate / metric) : 1.0;
       const double free_dt = scene.time.dt ? dt : dt * dt_scale;
-      const double step_dt = std::min(free_dt, scene.time.end - m.time);
+      const double step_dt = std::min(free_dt, scene.time.end - m.state.time);
       auto unstable = [&](const std::string& why) {
-        throw Unstable("run unstable at step " + std::to_string(m.step) + ", " +
-                       format("t = %.6g s, dt = %.6g s, critical dt = %.6g s: ", m.time, step_dt,
-                              critical.last() * dt_scale) +
+        throw Unstable("run unstable at step " + std::to_string(m.state.step) + ", " +
+                       format("t = %.6g s, dt = %.6g s, critical dt = %.6g s: ", m.state.time,
+                              step_dt, critical.last() * dt_scale) +
                        why);
       };
-      const int stiffest = m.shape.stiffest.point;
+      const int stiffest = m.state.shape.stiffest.point;
       // Formatted only for the messages below, not every step.
       const auto stiffest_point = [&] {
         return stiffest < 0 ? std::string("no point")
                             : format("material point %d at (%.6g, %.6g)", stiffest,
-                                     m.points.x[stiffest], m.points.y[stiffest]);
+                                     m.state.points.x[stiffest], m.state.points.y[stiffest]);
       };
       if (!(free_dt >= kSmallestDtFraction * first_dt)) {
         unstable(
@@ -342,34 +344,36 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       }
       smallest_dt_fraction = std::min(smallest_dt_fraction, free_dt / first_dt);
       if (free_dt < kLowDtFraction * first_dt && !low_dt) {
-        low_dt = LowTimeStep{m.step,
-                             m.time,
+        low_dt = LowTimeStep{m.state.step,
+                             m.state.time,
                              free_dt,
                              stiffest,
-                             stiffest < 0 ? 0.0 : m.points.x[stiffest],
-                             stiffest < 0 ? 0.0 : m.points.y[stiffest]};
+                             stiffest < 0 ? 0.0 : m.state.points.x[stiffest],
+                             stiffest < 0 ? 0.0 : m.state.points.y[stiffest]};
         if (options.progress) {
           std::fprintf(stderr,
                        "otmsoil: warning: at step %ld (t = %.6g s) the time step %.6g s is below "
                        "%g of the first; the largest LME gradients are at %s "
                        "(summary.json low_dt)\n",
-                       m.step, m.time, free_dt, kLowDtFraction, stiffest_point().c_str());
+                       m.state.step, m.state.time, free_dt, kLowDtFraction,
+                       stiffest_point().c_str());
         }
       }
       const bool finite = explicit_step(m, step_dt, seconds);
-      point_steps += static_cast<long>(m.points.count);
+      point_steps += static_cast<long>(m.state.points.count);
       energy.accumulate_work(m);
       if (!finite) unstable("non-finite accelerations");
-      if (const auto alarm = detector.check(m.delta_ln_J)) {
+      if (const auto alarm = detector.check(m.scratch.delta_ln_J)) {
         const std::size_t p = alarm->point;
         unstable(
             format("local instability at material point %zu at (%.6g, %.6g): its volume "
                    "changed by |d ln J| = %.3g in this step, for %d steps beyond %g times "
                    "its rms %.3g of the steps before plus %g (README \"Guards that report\")",
-                   p, m.points.x[p], m.points.y[p], alarm->value, InstabilityDetector::kPersistence,
-                   InstabilityDetector::kFactor, alarm->scale, InstabilityDetector::kFloor));
+                   p, m.state.points.x[p], m.state.points.y[p], alarm->value,
+                   InstabilityDetector::kPersistence, InstabilityDetector::kFactor, alarm->scale,
+                   InstabilityDetector::kFloor));
       }
-      if (m.step % kEnergyCheckEvery == 0) {
+      if (m.state.step % kEnergyCheckEvery == 0) {
         energy.update_levels(m);
         const EnergyBalance& e = energy.balance();
         if (!std::isfinite(e.kinetic) || !std::isfinite(e.stored)) unstable("non-finite energy");
@@ -381,18 +385,19 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
         }
       }
       if (options.observer) options.observer(m);
-      if (m.step % scene.output.probe_every == 0) write_probes();
-      const bool last =
-          m.time >= scene.time.end * (1.0 - 1e-12) || (max_steps >= 0 && m.step >= max_steps);
+      if (m.state.step % scene.output.probe_every == 0) write_probes();
+      const bool last = m.state.time >= scene.time.end * (1.0 - 1e-12) ||
+                        (max_steps >= 0 && m.state.step >= max_steps);
       bool frame_due = false;
       if (scene.output.every > 0) {
-        frame_due = m.step % scene.output.every == 0;
-      } else if (m.time >= next_frame_time * (1.0 - 1e-12)) {
+        frame_due = m.state.step % scene.output.every == 0;
+      } else if (m.state.time >= next_frame_time * (1.0 - 1e-12)) {
         frame_due = true;
-        while (next_frame_time <= m.time * (1.0 + 1e-12)) next_frame_time += scene.output.interval;
+        while (next_frame_time <= m.state.time * (1.0 + 1e-12))
+          next_frame_time += scene.output.interval;
       }
       if (frames && (frame_due || last)) frames->write(m);
-      progress.update(m.step, m.time, step_dt, last);
+      progress.update(m.state.step, m.state.time, step_dt, last);
     }
     loop_seconds = omp_get_wtime() - loop_start;
     energy.update_levels(m);
@@ -404,28 +409,29 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     result.exit_code = kExitUnstable;
   } catch (const LmeFailure& e) {
     result.status = "lme_failure";
-    result.message = std::string("run stopped at step ") + std::to_string(m.step) + ": " + e.what();
+    result.message =
+        std::string("run stopped at step ") + std::to_string(m.state.step) + ": " + e.what();
     result.exit_code = kExitUnstable;
   }
   progress.finish();
-  if (options.progress && m.lme_extended_point_steps > 0) {
+  if (options.progress && m.state.lme_extended_point_steps > 0) {
     std::fprintf(stderr,
                  "otmsoil: note: %ld point-steps (first at step %ld) fell outside the hull of "
                  "their radius neighbours and used the previous step's neighbours as well "
                  "(distorted region; summary.json lme_extended_point_steps)\n",
-                 m.lme_extended_point_steps, m.lme_first_extended_step);
+                 m.state.lme_extended_point_steps, m.state.lme_first_extended_step);
   }
   probe_table.flush();
-  result.steps = m.step;
-  result.time = m.time;
+  result.steps = m.state.step;
+  result.time = m.state.time;
 
   const EnergyBalance& e = energy.balance();
   nlohmann::ordered_json summary;
   summary["status"] = result.status;
   summary["message"] = result.message;
   summary["scene"] = scene.file;
-  summary["steps"] = m.step;
-  summary["time"] = m.time;
+  summary["steps"] = m.state.step;
+  summary["time"] = m.state.time;
   summary["dt"] = dt;
   summary["dt_first"] = first_dt;
   summary["dt_critical"] = critical.last();
@@ -437,8 +443,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   } else {
     summary["low_dt"] = nullptr;
   }
-  summary["points"] = m.points.count;
-  summary["nodes"] = m.nodes.count;
+  summary["points"] = m.state.points.count;
+  summary["nodes"] = m.state.nodes.count;
   summary["threads"] = omp_get_max_threads();
   summary["wall_seconds"] = omp_get_wtime() - wall_start;
   summary["peak_memory_bytes"] = peak_resident_bytes();
@@ -449,9 +455,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   nlohmann::ordered_json phases;
   for (int k = 0; k < kPhaseCount; ++k) phases[kPhaseNames[k]] = seconds[k];
   summary["phase_seconds"] = phases;
-  summary["neighbour_rebuilds"] = m.search.rebuilds();
-  summary["lme_extended_point_steps"] = m.lme_extended_point_steps;
-  summary["lme_first_extended_step"] = m.lme_first_extended_step;
+  summary["neighbour_rebuilds"] = m.state.search.rebuilds();
+  summary["lme_extended_point_steps"] = m.state.lme_extended_point_steps;
+  summary["lme_first_extended_step"] = m.state.lme_first_extended_step;
   summary["energy"] = {{"kinetic", e.kinetic},
                        {"stored", e.stored},
                        {"drag_dissipation", e.drag_dissipation},
@@ -576,15 +582,16 @@ std::string check_report(const Scene& scene) {
            "  no fluid is modelled: Pi1, Pi2 and the zone do not apply\n";
   }
   out << "Discretisation\n";
-  line("nodes", static_cast<double>(m.nodes.count), "");
-  line("material points", static_cast<double>(m.points.count), "");
-  line("node spacing h", m.lme.spacing, "m");
-  line("LME support radius", m.lme.support_radius(), "m");
+  line("nodes", static_cast<double>(m.state.nodes.count), "");
+  line("material points", static_cast<double>(m.state.points.count), "");
+  line("node spacing h", m.settings.lme.spacing, "m");
+  line("LME support radius", m.settings.lme.support_radius(), "m");
   line("mean neighbours per point",
-       static_cast<double>(m.shape.entries()) / static_cast<double>(m.points.count), "");
+       static_cast<double>(m.state.shape.entries()) / static_cast<double>(m.state.points.count),
+       "");
   out << "Time step\n";
   line("critical dt (power iteration)", dt_crit, "s");
-  line("h / V_fast", m.lme.spacing / d.biot_fast_speed, "s");
+  line("h / V_fast", m.settings.lme.spacing / d.biot_fast_speed, "s");
   line("dt used", dt, "s");
   if (scene.has_water) {
     if (!std::isfinite(d.drag_rate * dt))

@@ -61,24 +61,24 @@ inline TerzaghiRun run_terzaghi(const Scene& scene, const std::string& name) {
   run.degree_error.assign(run.Tv.size(), -1.0);
   auto observer = [&](const Model& m) {
     run.base_reaction = 0.0;
-    for (std::size_t a = 0; a < m.nodes.count; ++a) {
-      if (m.nodes.y0[a] < 1e-9) run.base_reaction += m.nodes.reaction[kUy][a];
+    for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+      if (m.state.nodes.y0[a] < 1e-9) run.base_reaction += m.state.nodes.reaction[kUy][a];
     }
     const std::size_t next = run.samples;
     if (next >= run.Tv.size()) return;
     const double t_target = ramp / 2 + run.Tv[next] * H * H / d.consolidation_coefficient;
-    if (m.time < t_target) return;
-    const double T = (m.time - ramp / 2) * d.consolidation_coefficient / (H * H);
+    if (m.state.time < t_target) return;
+    const double T = (m.state.time - ramp / 2) * d.consolidation_coefficient / (H * H);
     double worst = 0.0;
-    for (std::size_t p = 0; p < m.points.count; ++p) {
-      const double zeta = (H - m.points.y0[p]) / H;
-      worst =
-          std::max(worst, std::abs(m.points.pore_pressure[p] / p0 - terzaghi_pressure(zeta, T)));
+    for (std::size_t p = 0; p < m.state.points.count; ++p) {
+      const double zeta = (H - m.state.points.y0[p]) / H;
+      worst = std::max(worst,
+                       std::abs(m.state.points.pore_pressure[p] / p0 - terzaghi_pressure(zeta, T)));
     }
     double settlement = 0.0;  // mean top displacement
     int top = 0;
-    for (std::size_t a = 0; a < m.nodes.count; ++a) {
-      if (m.nodes.y0[a] > H - 1e-9) settlement -= m.nodes.uy[a], ++top;
+    for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+      if (m.state.nodes.y0[a] > H - 1e-9) settlement -= m.state.nodes.uy[a], ++top;
     }
     settlement /= top;
     run.pressure_error[next] = worst;

@@ -43,13 +43,13 @@ BlockRun run_block(double q_over_D, double gamma, const std::string& metric,
        "solver.integration=\"" + integration + "\"", "output.vtu=false", "output.probes=null"});
   BlockRun run;
   auto observer = [&](const Model& m) {
-    if (m.time < scene.time.end * (1.0 - 1e-12)) return;
+    if (m.state.time < scene.time.end * (1.0 - 1e-12)) return;
     double left = 0.0, right = 0.0;
-    for (std::size_t a = 0; a < m.nodes.count; ++a) {
-      if (m.nodes.y0[a] < 1.0 - 1e-9) continue;
-      if (std::abs(m.nodes.x0[a] - 0.5) < 1e-9) run.middle = -m.nodes.uy[a];
-      if (m.nodes.x0[a] < 1e-9) left = -m.nodes.uy[a];
-      if (m.nodes.x0[a] > 1.0 - 1e-9) right = -m.nodes.uy[a];
+    for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+      if (m.state.nodes.y0[a] < 1.0 - 1e-9) continue;
+      if (std::abs(m.state.nodes.x0[a] - 0.5) < 1e-9) run.middle = -m.state.nodes.uy[a];
+      if (m.state.nodes.x0[a] < 1e-9) left = -m.state.nodes.uy[a];
+      if (m.state.nodes.x0[a] > 1.0 - 1e-9) right = -m.state.nodes.uy[a];
     }
     run.wall = std::max(std::abs(left / run.middle - 1.0), std::abs(right / run.middle - 1.0));
   };

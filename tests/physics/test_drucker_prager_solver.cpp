@@ -42,9 +42,9 @@ TEST(DruckerPragerSolver, BiaxialCompressionStaysInTheConeAndClosesTheEnergyBala
   const std::string dir = test::temp_dir("biaxial");
   double worst_yield = 0.0, largest_plastic_strain = 0.0, beta_c = 0.0;
   const RunResult r = test::run_quiet(scene, dir, [&](const Model& m) {
-    const DruckerPrager& dp = std::get<DruckerPrager>(m.material);
+    const DruckerPrager& dp = std::get<DruckerPrager>(m.settings.material);
     beta_c = dp.beta * dp.c0;
-    const Points& p = m.points;
+    const Points& p = m.state.points;
     worst_yield = largest_plastic_strain = 0.0;
     for (std::size_t i = 0; i < p.count; ++i) {
       const SymTensor tau{p.J[i] * p.sxx[i], p.J[i] * p.syy[i], p.J[i] * p.szz[i],

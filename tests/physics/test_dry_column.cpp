@@ -18,8 +18,8 @@ namespace {
 double top_settlement(const Model& m, double H) {
   double settlement = 0.0;
   int top = 0;
-  for (std::size_t a = 0; a < m.nodes.count; ++a) {
-    if (m.nodes.y0[a] > H - 1e-9) settlement -= m.nodes.uy[a], ++top;
+  for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+    if (m.state.nodes.y0[a] > H - 1e-9) settlement -= m.state.nodes.uy[a], ++top;
   }
   return settlement / top;
 }
@@ -33,15 +33,16 @@ double settlement_of(const Scene& scene, double average_from, const std::string&
   auto observer = [&](const Model& m) {
     const double s = top_settlement(m, H);
     if (previous_t >= average_from) {  // trapezoidal time average
-      sum += 0.5 * (s + previous_s) * (m.time - previous_t);
-      weight += m.time - previous_t;
+      sum += 0.5 * (s + previous_s) * (m.state.time - previous_t);
+      weight += m.state.time - previous_t;
     }
-    previous_t = m.time;
+    previous_t = m.state.time;
     previous_s = s;
-    for (std::size_t a = 0; largest_w && a < m.nodes.count; ++a)
-      *largest_w = std::max({*largest_w, std::abs(m.nodes.wx[a]), std::abs(m.nodes.wy[a])});
-    for (std::size_t p = 0; largest_p && p < m.points.count; ++p)
-      *largest_p = std::max(*largest_p, std::abs(m.points.pore_pressure[p]));
+    for (std::size_t a = 0; largest_w && a < m.state.nodes.count; ++a)
+      *largest_w =
+          std::max({*largest_w, std::abs(m.state.nodes.wx[a]), std::abs(m.state.nodes.wy[a])});
+    for (std::size_t p = 0; largest_p && p < m.state.points.count; ++p)
+      *largest_p = std::max(*largest_p, std::abs(m.state.points.pore_pressure[p]));
   };
   const RunResult r = test::run_quiet(scene, test::temp_dir(dir), observer);
   EXPECT_EQ(r.exit_code, 0) << r.message;

@@ -61,7 +61,7 @@ TEST(Embankment, GeostaticStageOfTheDefaultScene) {
   const RunResult r = test::run_quiet(scene, dir, [&](const Model& m) {
     if (!first) return;
     first = false;
-    const Points& p = m.points;
+    const Points& p = m.state.points;
     const double h = 1.0, rho = p.density[0];
     std::vector<double> stress(25, 0.0), reference(25, 0.0);
     for (std::size_t i = 0; i < p.count; ++i) {
@@ -115,8 +115,8 @@ ShakingResult shake(const std::string& file, double seconds) {
   const std::string dir = test::temp_dir("embankment_shaking");
   ShakingResult out;
   const RunResult r = test::run_quiet(scene, dir, [&](const Model& m) {
-    if (m.time < seconds * (1.0 - 1e-9)) return;
-    const Points& p = m.points;
+    if (m.state.time < seconds * (1.0 - 1e-9)) return;
+    const Points& p = m.state.points;
     double weighted = 0.0, volume = 0.0;
     for (std::size_t i = 0; i < p.count; ++i) {
       if (in_embankment(p.x0[i], p.y0[i])) {
@@ -135,11 +135,11 @@ ShakingResult shake(const std::string& file, double seconds) {
     // The crest centre: the node nearest to (0, crest) in the initial configuration.
     std::size_t crest = 0;
     double best = 1e300;
-    for (std::size_t a = 0; a < m.nodes.count; ++a) {
-      const double d = std::hypot(m.nodes.x0[a], m.nodes.y0[a] - kCrest);
+    for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+      const double d = std::hypot(m.state.nodes.x0[a], m.state.nodes.y0[a] - kCrest);
       if (d < best) best = d, crest = a;
     }
-    out.crest_settlement = -m.nodes.uy[crest];
+    out.crest_settlement = -m.state.nodes.uy[crest];
   });
   EXPECT_EQ(r.status, "completed") << r.message;
   std::printf(

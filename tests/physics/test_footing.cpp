@@ -101,8 +101,8 @@ FootingHistory run_footing(const Scene& scene, const std::string& name,
   const double spacing = scene.geometry.spacing;
   bool first = true;
   auto observer = [&](const Model& m) {
-    const Nodes& n = m.nodes;
-    const Points& p = m.points;
+    const Nodes& n = m.state.nodes;
+    const Points& p = m.state.points;
     if (first) {
       for (std::size_t a = 0; a < n.count; ++a) {
         if (n.y0[a] > kPlate - 1e-9 && n.x0[a] < kHalfWidth + 1e-9) {

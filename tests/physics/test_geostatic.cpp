@@ -77,7 +77,7 @@ struct Checked {
 Checked check_state(const Model& m, double water_table, double top, double axis_x, double spacing,
                     double half_width, double bottom_excluded = 0.0) {
   Checked c;
-  const Points& p = m.points;
+  const Points& p = m.state.points;
   const double rho = p.density[0];
   const int band_count = static_cast<int>(std::ceil(top / spacing)) + 1;
   std::vector<double> stress(band_count, 0.0), reference(band_count, 0.0);
@@ -105,8 +105,8 @@ Checked check_state(const Model& m, double water_table, double top, double axis_
 
 double max_speed(const Model& m) {
   double v = 0.0;
-  for (std::size_t a = 0; a < m.nodes.count; ++a)
-    v = std::max(v, std::hypot(m.nodes.vx[a], m.nodes.vy[a]));
+  for (std::size_t a = 0; a < m.state.nodes.count; ++a)
+    v = std::max(v, std::hypot(m.state.nodes.vx[a], m.state.nodes.vy[a]));
   return v;
 }
 
@@ -121,12 +121,12 @@ TEST(Geostatic, LevelLayerIsHydrostaticWithK0StressesAndAtRest) {
     if (!first) return;
     first = false;
     c = check_state(m, 10.0, 10.0, 5.0, 0.5, 0.5);
-    EXPECT_EQ(m.time, 0.0);
+    EXPECT_EQ(m.state.time, 0.0);
     EXPECT_EQ(max_speed(m), 0.0);  // velocities reset
-    for (std::size_t i = 0; i < m.points.count; ++i) {
-      ASSERT_EQ(m.points.J[i], 1.0);
-      ASSERT_EQ(m.points.x0[i], m.points.x[i]);
-      ASSERT_EQ(m.points.pore_pressure0[i], m.points.pore_pressure[i]);
+    for (std::size_t i = 0; i < m.state.points.count; ++i) {
+      ASSERT_EQ(m.state.points.J[i], 1.0);
+      ASSERT_EQ(m.state.points.x0[i], m.state.points.x[i]);
+      ASSERT_EQ(m.state.points.pore_pressure0[i], m.state.points.pore_pressure[i]);
     }
   });
   ASSERT_EQ(r.status, "completed") << r.message;
@@ -178,9 +178,9 @@ TEST(Geostatic, LevelLayerStaysStillInTheDynamicContinuation) {
   double largest = 0.0, largest_excess = 0.0;
   const RunResult r = test::run_quiet(scene, dir, [&](const Model& m) {
     largest = std::max(largest, max_speed(m));
-    for (std::size_t i = 0; i < m.points.count; ++i)
-      largest_excess = std::max(largest_excess,
-                                std::abs(m.points.pore_pressure[i] - m.points.pore_pressure0[i]));
+    for (std::size_t i = 0; i < m.state.points.count; ++i)
+      largest_excess = std::max(largest_excess, std::abs(m.state.points.pore_pressure[i] -
+                                                         m.state.points.pore_pressure0[i]));
   });
   ASSERT_EQ(r.status, "completed") << r.message;
   std::printf("dynamic continuation over 0.5 s: max |v| %.3e m/s, max |p - p0| %.3g Pa\n", largest,

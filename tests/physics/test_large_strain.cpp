@@ -46,20 +46,20 @@ TEST(LargeStrainConsolidation, SeedColumnReachesExactFinalEquilibrium) {
 
   double smallest_J = 1.0, settlement = 0.0, worst_sxx = 0.0, worst_n = 0.0, worst_p = 0.0;
   auto observer = [&](const Model& m) {
-    for (std::size_t p = 0; p < m.points.count; ++p)
-      smallest_J = std::min(smallest_J, m.points.J[p]);
-    if (m.time < scene.time.end * (1.0 - 1e-12)) return;
+    for (std::size_t p = 0; p < m.state.points.count; ++p)
+      smallest_J = std::min(smallest_J, m.state.points.J[p]);
+    if (m.state.time < scene.time.end * (1.0 - 1e-12)) return;
     settlement = 0.0;
     int top = 0;
-    for (std::size_t a = 0; a < m.nodes.count; ++a) {
-      if (m.nodes.y0[a] > H - 1e-9) settlement -= m.nodes.uy[a], ++top;
+    for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+      if (m.state.nodes.y0[a] > H - 1e-9) settlement -= m.state.nodes.uy[a], ++top;
     }
     settlement /= top;
-    for (std::size_t p = 0; p < m.points.count; ++p) {
-      const double total_xx = m.points.sxx[p] - m.points.pore_pressure[p];
+    for (std::size_t p = 0; p < m.state.points.count; ++p) {
+      const double total_xx = m.state.points.sxx[p] - m.state.points.pore_pressure[p];
       worst_sxx = std::max(worst_sxx, std::abs(total_xx / sxx_ref - 1.0));
-      worst_n = std::max(worst_n, std::abs(m.points.porosity[p] - n_ref));
-      worst_p = std::max(worst_p, std::abs(m.points.pore_pressure[p]) / q);
+      worst_n = std::max(worst_n, std::abs(m.state.points.porosity[p] - n_ref));
+      worst_p = std::max(worst_p, std::abs(m.state.points.pore_pressure[p]) / q);
     }
   };
   const RunResult r = test::run_quiet(scene, test::temp_dir("large_strain"), observer);
@@ -143,19 +143,20 @@ TransientErrors run_transient(double mvq, std::vector<std::string> overrides,
   TransientErrors e{std::vector<double>(Tv.size(), -1.0), std::vector<double>(Tv.size(), -1.0)};
   std::size_t next = 0;
   auto observer = [&](const Model& m) {
-    if (next >= Tv.size() || m.time < ramp / 2 + Tv[next] * H * H / ref.cv) return;
+    if (next >= Tv.size() || m.state.time < ramp / 2 + Tv[next] * H * H / ref.cv) return;
     double worst = 0.0;
-    for (std::size_t p = 0; p < m.points.count; ++p) {
-      const double zeta = (H - m.points.y0[p]) / H;
-      worst = std::max(worst, std::abs(m.points.pore_pressure[p] - ref.pressure(zeta, m.time)) / q);
+    for (std::size_t p = 0; p < m.state.points.count; ++p) {
+      const double zeta = (H - m.state.points.y0[p]) / H;
+      worst = std::max(
+          worst, std::abs(m.state.points.pore_pressure[p] - ref.pressure(zeta, m.state.time)) / q);
     }
     double settlement = 0.0;
     int top = 0;
-    for (std::size_t a = 0; a < m.nodes.count; ++a) {
-      if (m.nodes.y0[a] > H - 1e-9) settlement -= m.nodes.uy[a], ++top;
+    for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+      if (m.state.nodes.y0[a] > H - 1e-9) settlement -= m.state.nodes.uy[a], ++top;
     }
     e.pressure[next] = worst;
-    e.settlement[next] = std::abs(settlement / top - ref.settlement(m.time)) / s_inf;
+    e.settlement[next] = std::abs(settlement / top - ref.settlement(m.state.time)) / s_inf;
     ++next;
   };
   const RunResult r = test::run_quiet(scene, test::temp_dir(scratch), observer);

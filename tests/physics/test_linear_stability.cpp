@@ -140,14 +140,14 @@ TEST(LinearStability, DeformationMetricOperatorIsCovariant) {
   accelerations(deformed, 0.0, 1e-6);
   Model reference = prepare_model(scene);
   set_homogeneous_state(reference, Tensor2{});
-  const std::size_t nn = deformed.nodes.count;
+  const std::size_t nn = deformed.state.nodes.count;
   const int dofs = static_cast<int>(2 * nn);
   const double inv_det = 1.0 / A.det();
   const Tensor2 A_inv_T{A.yy * inv_det, -A.yx * inv_det, -A.xy * inv_det, A.xx * inv_det};
 
   // f through the reference configuration for the reference increment (dux, duy).
-  const ShapeTable start = reference.shape;
-  const Points& points = reference.points;
+  const ShapeTable start = reference.state.shape;
+  const Points& points = reference.state.points;
   auto reference_forces = [&](const Array& dux, const Array& duy, Eigen::VectorXd& f) {
     Array fx, fy;
     ShapeTable moved;

@@ -55,12 +55,12 @@ StripResult run_strip(const std::string& smoothing) {
       load_scene(test::source_path("input/default.json"), undrained_strip(smoothing));
   StripResult result;
   auto observer = [&](const Model& m) {
-    if (m.time < scene.time.end * (1 - 1e-12)) return;
-    result.indicator = checkerboard_indicator(m.points, scene.geometry.spacing);
+    if (m.state.time < scene.time.end * (1 - 1e-12)) return;
+    result.indicator = checkerboard_indicator(m.state.points, scene.geometry.spacing);
     int count = 0;  // mean settlement of the nodes under the strip (x <= 1 m on the surface)
-    for (std::size_t a = 0; a < m.nodes.count; ++a) {
-      if (m.nodes.y0[a] > 4.0 - 1e-9 && m.nodes.x0[a] < 1.0 + 1e-9)
-        result.settlement -= m.nodes.uy[a], ++count;
+    for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+      if (m.state.nodes.y0[a] > 4.0 - 1e-9 && m.state.nodes.x0[a] < 1.0 + 1e-9)
+        result.settlement -= m.state.nodes.uy[a], ++count;
     }
     result.settlement /= count;
   };
@@ -97,13 +97,13 @@ TEST(PressureSmoothing, NoneAndNoKeyRunThePlainPointUpdate) {
     Departure d;
     std::vector<double> previous;
     const RunResult r = test::run_quiet(scene, test::temp_dir(name), [&](const Model& m) {
-      const Points& p = m.points;
+      const Points& p = m.state.points;
       if (!previous.empty()) {
         for (std::size_t i = 0; i < p.count; ++i) {
-          const double Q =
-              storage_modulus(p.porosity[i], m.water_bulk_modulus, m.grain_bulk_modulus);
+          const double Q = storage_modulus(p.porosity[i], m.settings.water_bulk_modulus,
+                                           m.settings.grain_bulk_modulus);
           const double dp = p.pore_pressure[i] - previous[i];
-          const double point = -Q * (m.delta_ln_J[i] + m.delta_div_w[i]);
+          const double point = -Q * (m.scratch.delta_ln_J[i] + m.scratch.delta_div_w[i]);
           d.largest = std::max(d.largest, std::abs(dp - point));
           d.increment = std::max(d.increment, std::abs(dp));
           d.pressure = std::max(d.pressure, std::abs(p.pore_pressure[i]));

@@ -60,23 +60,25 @@ ShearLayerResult shear_layer(bool tied, const std::string& name) {
   std::vector<double> sum;
   long samples = 0;
   auto observer = [&](const Model& m) {
-    for (const auto& [p, q] : m.tied_pairs) {
-      for (const Array* u : {&m.nodes.ux, &m.nodes.uy, &m.nodes.wx, &m.nodes.wy})
+    for (const auto& [p, q] : m.boundaries.tied_pairs) {
+      for (const Array* u :
+           {&m.state.nodes.ux, &m.state.nodes.uy, &m.state.nodes.wx, &m.state.nodes.wy})
         result.largest_pair_difference =
             std::max(result.largest_pair_difference, std::abs((*u)[p] - (*u)[q]));
     }
-    if (m.time < end - period) return;
-    sum.resize(m.nodes.count, 0.0);
-    for (std::size_t i = 0; i < m.nodes.count; ++i) sum[i] += m.nodes.ux[i];
+    if (m.state.time < end - period) return;
+    sum.resize(m.state.nodes.count, 0.0);
+    for (std::size_t i = 0; i < m.state.nodes.count; ++i) sum[i] += m.state.nodes.ux[i];
     ++samples;
   };
   const RunResult r = test::run_quiet(scene, test::temp_dir(name), observer);
   EXPECT_EQ(r.status, "completed") << r.message;
   EXPECT_GT(samples, 20);
   const Model model = prepare_model(scene);  // initial positions (the run's model is gone)
-  for (std::size_t i = 0; i < model.nodes.count; ++i) {
+  for (std::size_t i = 0; i < model.state.nodes.count; ++i) {
     const double u = sum[i] / static_cast<double>(samples);
-    result.rows[std::lround(1000.0 * model.nodes.y0[i])].push_back({model.nodes.x0[i], u});
+    result.rows[std::lround(1000.0 * model.state.nodes.y0[i])].push_back(
+        {model.state.nodes.x0[i], u});
     result.largest_u = std::max(result.largest_u, std::abs(u));
   }
   return result;
@@ -164,7 +166,7 @@ PulseResult pulse_column(bool absorbing, const std::string& name) {
   PulseResult result;
   auto observer = [&](const Model& m) {
     const double energy = kinetic_energy(m) + stored_energy(m);
-    if (m.time <= 0.1) result.entered = energy;
+    if (m.state.time <= 0.1) result.entered = energy;
     result.after_reflection = energy;
   };
   const RunResult r = test::run_quiet(scene, dir, observer);

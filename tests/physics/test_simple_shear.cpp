@@ -63,8 +63,8 @@ struct ShearRun {
 };
 
 double top_displacement(const Model& m) {
-  for (std::size_t a = 0; a < m.nodes.count; ++a)
-    if (m.nodes.y0[a] > kHeight - 1e-9) return m.nodes.ux[a];
+  for (std::size_t a = 0; a < m.state.nodes.count; ++a)
+    if (m.state.nodes.y0[a] > kHeight - 1e-9) return m.state.nodes.ux[a];
   return 0.0;
 }
 
@@ -73,7 +73,7 @@ Stage sample(const Model& m) {
   s.shear = top_displacement(m) / kHeight;
   const auto ref = hencky_simple_shear(s.shear);
   const double scale = std::abs(ref[3]);
-  const Points& p = m.points;
+  const Points& p = m.state.points;
   for (std::size_t i = 0; i < p.count; ++i) {
     const double got[4] = {p.sxx[i], p.syy[i], p.szz[i], p.sxy[i]};
     double e = 0.0;
@@ -83,10 +83,10 @@ Stage sample(const Model& m) {
     (side ? s.worst_side : s.worst_interior) = std::max(side ? s.worst_side : s.worst_interior, e);
   }
   double rx = 0.0, ry = 0.0;
-  for (std::size_t a = 0; a < m.nodes.count; ++a) {
-    if (m.nodes.y0[a] < kHeight - 1e-9) continue;
-    rx += m.nodes.reaction[kUx][a];
-    ry += m.nodes.reaction[kUy][a];
+  for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+    if (m.state.nodes.y0[a] < kHeight - 1e-9) continue;
+    rx += m.state.nodes.reaction[kUx][a];
+    ry += m.state.nodes.reaction[kUy][a];
   }
   s.reaction = rx / (ref[3] * kWidth) - 1.0;
   s.reaction_y = (ry - ref[1] * kWidth) / (ref[3] * kWidth);
@@ -102,7 +102,7 @@ ShearRun run_shear(const std::string& metric, const std::string& integration = "
   auto observer = [&](const Model& m) {
     run.top = top_displacement(m);
     const std::size_t k = run.stages.size();
-    if (k < kSampleTimes.size() && m.time >= kSampleTimes[k] * (1.0 - 1e-12))
+    if (k < kSampleTimes.size() && m.state.time >= kSampleTimes[k] * (1.0 - 1e-12))
       run.stages.push_back(sample(m));
   };
   run.result = test::run_quiet(scene, test::temp_dir("simple_shear_" + metric), observer);

@@ -30,22 +30,22 @@ TEST(WaveSpeed, UndrainedPWaveFrontTravelsAtVc) {
     if (first) {
       for (std::size_t k = 0; k < depths.size(); ++k) {
         double best = 1e30;
-        for (std::size_t p = 0; p < m.points.count; ++p) {
-          const double dist = std::abs(m.points.y0[p] - (H - depths[k]));
+        for (std::size_t p = 0; p < m.state.points.count; ++p) {
+          const double dist = std::abs(m.state.points.y0[p] - (H - depths[k]));
           if (dist < best) best = dist, probe[k] = p;
         }
       }
       first = false;
     }
     for (std::size_t k = 0; k < depths.size(); ++k) {
-      const double p = m.points.pore_pressure[probe[k]];
+      const double p = m.state.points.pore_pressure[probe[k]];
       if (arrival[k] < 0 && p >= p_half) {
-        arrival[k] =
-            previous_t + (p_half - previous_p[k]) / (p - previous_p[k]) * (m.time - previous_t);
+        arrival[k] = previous_t +
+                     (p_half - previous_p[k]) / (p - previous_p[k]) * (m.state.time - previous_t);
       }
       previous_p[k] = p;
     }
-    previous_t = m.time;
+    previous_t = m.state.time;
   };
   const RunResult r = test::run_quiet(scene, test::temp_dir("wave"), observer);
   ASSERT_EQ(r.exit_code, 0) << r.message;
@@ -77,16 +77,17 @@ TEST(WaveSpeed, DragFreeFastBiotWaveFront) {
     if (first) {
       for (Probe& p : probes) {
         double best = 1e30;
-        for (std::size_t a = 0; a < m.nodes.count; ++a) {
-          const double dist = std::hypot(m.nodes.y0[a] - (H - p.depth), m.nodes.x0[a] - 0.05);
+        for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+          const double dist =
+              std::hypot(m.state.nodes.y0[a] - (H - p.depth), m.state.nodes.x0[a] - 0.05);
           if (dist < best) best = dist, p.node = a;
         }
       }
       first = false;
     }
     for (Probe& p : probes) {
-      p.t.push_back(m.time);
-      p.v.push_back(-m.nodes.vy[p.node]);
+      p.t.push_back(m.state.time);
+      p.v.push_back(-m.state.nodes.vy[p.node]);
     }
   };
   const RunResult r = test::run_quiet(scene, test::temp_dir("fast_wave"), observer);

@@ -66,13 +66,13 @@ class HarmonicFit {
  public:
   HarmonicFit(double omega, double from) : omega_(omega), from_(from) {}
   void add(const Model& m) {
-    if (m.time < from_) return;
-    const double phi[3] = {1.0, std::sin(omega_ * m.time), std::cos(omega_ * m.time)};
-    if (rhs_.empty()) rhs_.assign(m.points.count, {0.0, 0.0, 0.0});
+    if (m.state.time < from_) return;
+    const double phi[3] = {1.0, std::sin(omega_ * m.state.time), std::cos(omega_ * m.state.time)};
+    if (rhs_.empty()) rhs_.assign(m.state.points.count, {0.0, 0.0, 0.0});
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) normal_[i][j] += phi[i] * phi[j];
-    for (std::size_t p = 0; p < m.points.count; ++p)
-      for (int i = 0; i < 3; ++i) rhs_[p][i] += phi[i] * m.points.pore_pressure[p];
+    for (std::size_t p = 0; p < m.state.points.count; ++p)
+      for (int i = 0; i < 3; ++i) rhs_[p][i] += phi[i] * m.state.points.pore_pressure[p];
     ++samples_;
   }
   long samples() const { return samples_; }
@@ -128,8 +128,8 @@ Profile run_case(const std::string& name, double periods) {
   const Model m = prepare_model(scene);
   const double H = scene.geometry.height;
   std::map<long, std::pair<double, int>> by_depth;  // key: depth in micrometres
-  for (std::size_t p = 0; p < m.points.count; ++p) {
-    auto& entry = by_depth[std::lround((H - m.points.y0[p]) * 1e6)];
+  for (std::size_t p = 0; p < m.state.points.count; ++p) {
+    auto& entry = by_depth[std::lround((H - m.state.points.y0[p]) * 1e6)];
     entry.first += fit.amplitude(p) / kLoad;
     ++entry.second;
   }

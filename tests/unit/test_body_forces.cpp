@@ -39,17 +39,17 @@ TEST(BodyForces, FreeBodyFallsWithGravityWithoutRelativeFlow) {
   const int steps = 300;
   for (int i = 0; i < steps; ++i) ASSERT_TRUE(explicit_step(m, dt, seconds));
   const double t = steps * dt;
-  for (std::size_t a = 0; a < m.nodes.count; ++a) {
-    EXPECT_NEAR(m.nodes.ay[a], -9.81, 1e-9);
-    EXPECT_NEAR(m.nodes.vy[a], -9.81 * t, 1e-9);
-    EXPECT_NEAR(m.nodes.uy[a], -0.5 * 9.81 * t * t, 1e-10);
-    EXPECT_NEAR(m.nodes.ax[a], 0.0, 1e-9);
-    EXPECT_NEAR(m.nodes.way[a], 0.0, 1e-9);
-    EXPECT_NEAR(m.nodes.wy[a], 0.0, 1e-12);
+  for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+    EXPECT_NEAR(m.state.nodes.ay[a], -9.81, 1e-9);
+    EXPECT_NEAR(m.state.nodes.vy[a], -9.81 * t, 1e-9);
+    EXPECT_NEAR(m.state.nodes.uy[a], -0.5 * 9.81 * t * t, 1e-10);
+    EXPECT_NEAR(m.state.nodes.ax[a], 0.0, 1e-9);
+    EXPECT_NEAR(m.state.nodes.way[a], 0.0, 1e-9);
+    EXPECT_NEAR(m.state.nodes.wy[a], 0.0, 1e-12);
   }
-  for (std::size_t p = 0; p < m.points.count; ++p) {
-    EXPECT_NEAR(m.points.J[p], 1.0, 1e-12);
-    EXPECT_NEAR(m.points.pore_pressure[p], 0.0, 1e-3);
+  for (std::size_t p = 0; p < m.state.points.count; ++p) {
+    EXPECT_NEAR(m.state.points.J[p], 1.0, 1e-12);
+    EXPECT_NEAR(m.state.points.pore_pressure[p], 0.0, 1e-3);
   }
 }
 
@@ -63,11 +63,11 @@ TEST(BodyForces, FreeBodyFollowsTheBaseAccelerationInTheBaseFrame) {
   ASSERT_TRUE(accelerations(m, 0.0, dt));
   PhaseSeconds seconds{};
   for (int i = 0; i < 300; ++i) ASSERT_TRUE(explicit_step(m, dt, seconds));
-  const double a_expected = -4.905 * std::sin(2.0 * M_PI * 5.0 * m.time);
-  for (std::size_t a = 0; a < m.nodes.count; ++a) {
-    EXPECT_NEAR(m.nodes.ax[a], a_expected, 1e-9);
-    EXPECT_NEAR(m.nodes.ay[a], 0.0, 1e-9);
-    EXPECT_NEAR(m.nodes.wax[a], 0.0, 1e-9);
-    EXPECT_NEAR(m.nodes.wx[a], 0.0, 1e-12);
+  const double a_expected = -4.905 * std::sin(2.0 * M_PI * 5.0 * m.state.time);
+  for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+    EXPECT_NEAR(m.state.nodes.ax[a], a_expected, 1e-9);
+    EXPECT_NEAR(m.state.nodes.ay[a], 0.0, 1e-9);
+    EXPECT_NEAR(m.state.nodes.wax[a], 0.0, 1e-9);
+    EXPECT_NEAR(m.state.nodes.wx[a], 0.0, 1e-12);
   }
 }

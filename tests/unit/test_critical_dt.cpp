@@ -33,16 +33,17 @@ namespace {
 // The nodal forces after the increment eps of one dof (all others zero) from the rest state.
 std::array<Array, 4> forces_after(Model& m, const Points& rest, int dof, std::size_t node,
                                   double eps) {
-  m.points = rest;
-  Nodes& n = m.nodes;
+  m.state.points = rest;
+  Nodes& n = m.state.nodes;
   const std::array<Array*, 4> increment = {&n.dux, &n.duy, &n.dwx, &n.dwy};
   for (Array* a : increment) std::fill(a->begin(), a->end(), 0.0);
   (*increment[dof])[node] = eps;
-  deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w, !m.dry);
-  if (!m.dry)
-    update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
-                         m.grain_bulk_modulus);
-  effective_stress(m);
+  deform(m.state.points, m.state.nodes, m.state.shape, m.scratch.delta_ln_J, m.scratch.delta_div_w,
+         !m.settings.dry);
+  if (!m.settings.dry)
+    update_pore_pressure(m.state.points, m.scratch.delta_ln_J, m.scratch.delta_div_w,
+                         m.settings.water_bulk_modulus, m.settings.grain_bulk_modulus);
+  effective_stress(m.state.points, m.settings, m.scratch);
   accelerations(m, 0.0, 1.0);  // dt enters the drag solve only, not the forces
   return n.force;
 }
@@ -56,15 +57,15 @@ struct Dense {
 // omega_max^2 of K v = omega^2 M v over the free dofs (those the power iteration treats as
 // free: not prescribed; u only for a dry model).
 Dense dense_omega2(Model& m) {
-  const Nodes& n = m.nodes;
-  const int per_node = m.dry ? 2 : 4;
+  const Nodes& n = m.state.nodes;
+  const int per_node = m.settings.dry ? 2 : 4;
   std::vector<std::pair<int, std::size_t>> dofs;  // (dof, node)
   for (std::size_t a = 0; a < n.count; ++a)
     for (int d = 0; d < per_node; ++d)
-      if (n.constraint[d][a] != Constraint::prescribed) dofs.emplace_back(d, a);
+      if (!m.boundaries.prescribed(d, a)) dofs.emplace_back(d, a);
   const int size = static_cast<int>(dofs.size());
-  const Points rest = m.points;
-  const double eps = 1e-7 * m.lme.spacing;
+  const Points rest = m.state.points;
+  const double eps = 1e-7 * m.settings.lme.spacing;
   Eigen::MatrixXd K(size, size), M = Eigen::MatrixXd::Zero(size, size);
   for (int j = 0; j < size; ++j) {
     const auto plus = forces_after(m, rest, dofs[j].first, dofs[j].second, eps);
@@ -74,7 +75,7 @@ Dense dense_omega2(Model& m) {
       K(i, j) = -(plus[d][a] - minus[d][a]) / (2.0 * eps);
     }
   }
-  m.points = rest;
+  m.state.points = rest;
   for (int i = 0; i < size; ++i) {
     for (int j = 0; j < size; ++j) {
       const auto [di, a] = dofs[i];
@@ -105,21 +106,21 @@ double power_omega2(const Model& m) {
 
 // max_p 2 (lambda + mu) / rho_p tr J_p^-1, J_p the LME covariance of point p.
 double metric_bound(const Model& m, double lambda, double mu) {
-  const ShapeTable& s = m.shape;
+  const ShapeTable& s = m.state.shape;
   double bound = 0.0;
-  for (std::size_t p = 0; p < m.points.count; ++p) {
+  for (std::size_t p = 0; p < m.state.points.count; ++p) {
     double jxx = 0.0, jxy = 0.0, jyy = 0.0;
     for (int k = s.offset[p]; k < s.offset[p + 1]; ++k) {
-      const double dx = m.points.x[p] - m.nodes.x[s.node[k]];
-      const double dy = m.points.y[p] - m.nodes.y[s.node[k]];
+      const double dx = m.state.points.x[p] - m.state.nodes.x[s.node[k]];
+      const double dy = m.state.points.y[p] - m.state.nodes.y[s.node[k]];
       jxx += s.N[k] * dx * dx;
       jxy += s.N[k] * dx * dy;
       jyy += s.N[k] * dy * dy;
     }
     const double trace_inverse = (jxx + jyy) / (jxx * jyy - jxy * jxy);
     // The table's maximum is the maximum over the points.
-    EXPECT_LE(trace_inverse, m.shape.stiffest.inverse_metric_trace * (1.0 + 1e-9));
-    const double rho = m.point_mass[p] / m.points.volume[p];
+    EXPECT_LE(trace_inverse, m.state.shape.stiffest.inverse_metric_trace * (1.0 + 1e-9));
+    const double rho = m.scratch.point_mass[p] / m.state.points.volume[p];
     bound = std::max(bound, 2.0 * (lambda + mu) / rho * trace_inverse);
   }
   return bound;
@@ -161,15 +162,16 @@ TEST(CriticalTimeStep, PowerIterationMatchesADenseEigenSolveWithASqueezedPoint) 
   // it: the point is then next to the edge of its neighbours' hull, as in a sliver beside a
   // footing edge.
   std::size_t p = 0;
-  for (std::size_t i = 0; i < m.points.count; ++i) {
-    if (m.points.y[i] > m.points.y[p] + 1e-12 ||
-        (std::abs(m.points.y[i] - m.points.y[p]) <= 1e-12 &&
-         std::abs(m.points.x[i] - 0.5) < std::abs(m.points.x[p] - 0.5)))
+  for (std::size_t i = 0; i < m.state.points.count; ++i) {
+    if (m.state.points.y[i] > m.state.points.y[p] + 1e-12 ||
+        (std::abs(m.state.points.y[i] - m.state.points.y[p]) <= 1e-12 &&
+         std::abs(m.state.points.x[i] - 0.5) < std::abs(m.state.points.x[p] - 0.5)))
       p = i;
   }
-  for (std::size_t a = 0; a < m.nodes.count; ++a) {
-    if (m.nodes.y[a] > m.points.y[p] && std::abs(m.nodes.x[a] - m.points.x[p]) < 0.3)
-      m.nodes.y[a] = m.points.y[p] + 0.004;
+  for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
+    if (m.state.nodes.y[a] > m.state.points.y[p] &&
+        std::abs(m.state.nodes.x[a] - m.state.points.x[p]) < 0.3)
+      m.state.nodes.y[a] = m.state.points.y[p] + 0.004;
   }
   initialise(m);
   const Dense squeezed = dense_omega2(m);
@@ -192,8 +194,8 @@ TEST(CriticalTimeStep, PowerIterationMatchesADenseEigenSolveWithASqueezedPoint) 
   EXPECT_LE(squeezed.omega2_max, squeezed_bound);
   EXPECT_GT(squeezed.omega2_max, 1.2 * regular.omega2_max);  // the squeeze stiffens the block
   // The stiffest point is one of the squeezed top-row points.
-  const int q = m.shape.stiffest.point;
+  const int q = m.state.shape.stiffest.point;
   ASSERT_GE(q, 0);
-  EXPECT_NEAR(m.points.y[q], m.points.y[p], 0.1);
-  EXPECT_LT(std::abs(m.points.x[q] - m.points.x[p]), 0.3);
+  EXPECT_NEAR(m.state.points.y[q], m.state.points.y[p], 0.1);
+  EXPECT_LT(std::abs(m.state.points.x[q] - m.state.points.x[p]), 0.3);
 }

@@ -157,21 +157,22 @@ TEST(TiedBoundaries, PairsNodesByElevationOrNamesTheMismatch) {
   j["tied"] = pairs({{"left", "right"}});
   j["boundaries"] = {{"bottom", {{"u_x", "fixed"}, {"u_y", "fixed"}}}};
   const otm::Model m = otm::prepare_model(otm::parse_scene(j.dump(), kFile));
-  ASSERT_EQ(m.tied_pairs.size(), 5u);
-  for (std::size_t k = 0; k < m.tied_pairs.size(); ++k) {
-    const auto [a, b] = m.tied_pairs[k];
-    EXPECT_DOUBLE_EQ(m.nodes.y0[a], 0.25 * static_cast<double>(k));
-    EXPECT_DOUBLE_EQ(m.nodes.y0[b], m.nodes.y0[a]);
-    EXPECT_DOUBLE_EQ(m.nodes.x0[a], 0.0);
-    EXPECT_DOUBLE_EQ(m.nodes.x0[b], 2.0);
+  ASSERT_EQ(m.boundaries.tied_pairs.size(), 5u);
+  for (std::size_t k = 0; k < m.boundaries.tied_pairs.size(); ++k) {
+    const auto [a, b] = m.boundaries.tied_pairs[k];
+    EXPECT_DOUBLE_EQ(m.state.nodes.y0[a], 0.25 * static_cast<double>(k));
+    EXPECT_DOUBLE_EQ(m.state.nodes.y0[b], m.state.nodes.y0[a]);
+    EXPECT_DOUBLE_EQ(m.state.nodes.x0[a], 0.0);
+    EXPECT_DOUBLE_EQ(m.state.nodes.x0[b], 2.0);
     // The bottom corners are fixed on both sides; the rest free on both.
-    for (int d = 0; d < 2; ++d) EXPECT_EQ(m.nodes.constraint[d][a], m.nodes.constraint[d][b]);
+    for (int d = 0; d < 2; ++d)
+      EXPECT_EQ(m.boundaries.constraint[d][a], m.boundaries.constraint[d][b]);
   }
   // A prescribed component of one node of a pair is imposed on its partner.
   j["boundaries"] = {{"left", {{"w_x", "fixed"}}}};
   const otm::Model fixed_left = otm::prepare_model(otm::parse_scene(j.dump(), kFile));
-  for (const auto& [a, b] : fixed_left.tied_pairs)
-    EXPECT_EQ(fixed_left.nodes.constraint[otm::kWx][b], otm::Constraint::prescribed);
+  for (const auto& [a, b] : fixed_left.boundaries.tied_pairs)
+    EXPECT_EQ(fixed_left.boundaries.constraint[otm::kWx][b], otm::Constraint::prescribed);
 
   // A trapezoid: the left side is 2 m high, the right 1 m: the nodes cannot pair.
   json t = scene({{"type", "polygon"},
@@ -197,12 +198,12 @@ TEST(AbsorbingBoundary, SceneKeyAndUndrainedImpedances) {
   const otm::Scene s = otm::parse_scene(j.dump(), kFile);
   EXPECT_TRUE(s.boundaries.at("bottom").absorbing);
   const otm::Model m = otm::prepare_model(s);
-  ASSERT_EQ(m.absorbing_boundaries.size(), 1u);
+  ASSERT_EQ(m.boundaries.absorbing_boundaries.size(), 1u);
   // Reference §5: rho = 2116.7 kg/m^3, V_p undrained = 215.6 m/s, V_s = 95.3 m/s.
   const double rho = 0.322 * 1000 + 0.678 * 2647;
-  EXPECT_NEAR(m.absorbing_boundaries[0].normal_impedance / (rho * 215.57), 1.0, 1e-4);
-  EXPECT_NEAR(m.absorbing_boundaries[0].shear_impedance / (rho * 95.317), 1.0, 1e-4);
-  EXPECT_EQ(m.absorbing_boundaries[0].segments.size(), 8u);
+  EXPECT_NEAR(m.boundaries.absorbing_boundaries[0].normal_impedance / (rho * 215.57), 1.0, 1e-4);
+  EXPECT_NEAR(m.boundaries.absorbing_boundaries[0].shear_impedance / (rho * 95.317), 1.0, 1e-4);
+  EXPECT_EQ(m.boundaries.absorbing_boundaries[0].segments.size(), 8u);
 
   j["boundaries"]["bottom"]["absorbing"] = "yes";
   expect_error_at(j, "boundaries.bottom.absorbing", "expected true or false");

@@ -25,14 +25,14 @@ Model block() {
 
 // Nodes move by x -> A x + b in one increment; phases 2 and 3 of the step.
 void map_nodes(Model& m, const double A[2][2], double bx, double by) {
-  Nodes& n = m.nodes;
+  Nodes& n = m.state.nodes;
   for (std::size_t a = 0; a < n.count; ++a) {
     n.dux[a] = (A[0][0] - 1.0) * n.x[a] + A[0][1] * n.y[a] + bx;
     n.duy[a] = A[1][0] * n.x[a] + (A[1][1] - 1.0) * n.y[a] + by;
     n.dwx[a] = n.dwy[a] = 0.0;
   }
-  move(m.nodes, m.points, m.shape);
-  deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w);
+  move(m.state.nodes, m.state.points, m.state.shape);
+  deform(m.state.points, m.state.nodes, m.state.shape, m.scratch.delta_ln_J, m.scratch.delta_div_w);
 }
 
 double max_abs_diff(const Array& a, double value) {
@@ -45,16 +45,16 @@ double max_abs_diff(const Array& a, double value) {
 
 TEST(Kinematics, RigidTranslationLeavesFIdentity) {
   Model m = block();
-  const Array x0 = m.points.x, y0 = m.points.y;
+  const Array x0 = m.state.points.x, y0 = m.state.points.y;
   const double I[2][2] = {{1, 0}, {0, 1}};
   map_nodes(m, I, 0.3, -0.2);
-  EXPECT_LE(max_abs_diff(m.points.Fxx, 1.0), 1e-14);
-  EXPECT_LE(max_abs_diff(m.points.Fyy, 1.0), 1e-14);
-  EXPECT_LE(max_abs_diff(m.points.Fxy, 0.0), 1e-14);
-  EXPECT_LE(max_abs_diff(m.points.Fyx, 0.0), 1e-14);
-  for (std::size_t p = 0; p < m.points.count; ++p) {
-    EXPECT_NEAR(m.points.x[p], x0[p] + 0.3, 1e-13);
-    EXPECT_NEAR(m.points.y[p], y0[p] - 0.2, 1e-13);
+  EXPECT_LE(max_abs_diff(m.state.points.Fxx, 1.0), 1e-14);
+  EXPECT_LE(max_abs_diff(m.state.points.Fyy, 1.0), 1e-14);
+  EXPECT_LE(max_abs_diff(m.state.points.Fxy, 0.0), 1e-14);
+  EXPECT_LE(max_abs_diff(m.state.points.Fyx, 0.0), 1e-14);
+  for (std::size_t p = 0; p < m.state.points.count; ++p) {
+    EXPECT_NEAR(m.state.points.x[p], x0[p] + 0.3, 1e-13);
+    EXPECT_NEAR(m.state.points.y[p], y0[p] - 0.2, 1e-13);
   }
 }
 
@@ -63,11 +63,11 @@ TEST(Kinematics, RigidRotationGivesRotationWithUnitJ) {
   const double t = 0.4, c = std::cos(t), s = std::sin(t);
   const double R[2][2] = {{c, -s}, {s, c}};
   map_nodes(m, R, 0.0, 0.0);
-  EXPECT_LE(max_abs_diff(m.points.Fxx, c), 1e-12);
-  EXPECT_LE(max_abs_diff(m.points.Fxy, -s), 1e-12);
-  EXPECT_LE(max_abs_diff(m.points.Fyx, s), 1e-12);
-  EXPECT_LE(max_abs_diff(m.points.Fyy, c), 1e-12);
-  EXPECT_LE(max_abs_diff(m.points.J, 1.0), 1e-12);
+  EXPECT_LE(max_abs_diff(m.state.points.Fxx, c), 1e-12);
+  EXPECT_LE(max_abs_diff(m.state.points.Fxy, -s), 1e-12);
+  EXPECT_LE(max_abs_diff(m.state.points.Fyx, s), 1e-12);
+  EXPECT_LE(max_abs_diff(m.state.points.Fyy, c), 1e-12);
+  EXPECT_LE(max_abs_diff(m.state.points.J, 1.0), 1e-12);
 }
 
 TEST(Kinematics, AffineMapIsReproducedExactly) {
@@ -75,40 +75,44 @@ TEST(Kinematics, AffineMapIsReproducedExactly) {
   const double A[2][2] = {{1.1, 0.2}, {-0.05, 0.9}};
   map_nodes(m, A, 0.01, 0.02);
   const double det = 1.1 * 0.9 + 0.2 * 0.05;
-  EXPECT_LE(max_abs_diff(m.points.Fxx, 1.1), 1e-12);
-  EXPECT_LE(max_abs_diff(m.points.Fxy, 0.2), 1e-12);
-  EXPECT_LE(max_abs_diff(m.points.Fyx, -0.05), 1e-12);
-  EXPECT_LE(max_abs_diff(m.points.Fyy, 0.9), 1e-12);
-  for (std::size_t p = 0; p < m.points.count; ++p) {
-    EXPECT_NEAR(m.points.volume[p], det * m.points.volume0[p], 1e-12 * m.points.volume0[p]);
+  EXPECT_LE(max_abs_diff(m.state.points.Fxx, 1.1), 1e-12);
+  EXPECT_LE(max_abs_diff(m.state.points.Fxy, 0.2), 1e-12);
+  EXPECT_LE(max_abs_diff(m.state.points.Fyx, -0.05), 1e-12);
+  EXPECT_LE(max_abs_diff(m.state.points.Fyy, 0.9), 1e-12);
+  for (std::size_t p = 0; p < m.state.points.count; ++p) {
+    EXPECT_NEAR(m.state.points.volume[p], det * m.state.points.volume0[p],
+                1e-12 * m.state.points.volume0[p]);
   }
 }
 
 TEST(Kinematics, LumpedMassEqualsPointMassAndSolidMassIsConstant) {
   Model m = block();
   auto nodal_mass = [&] {
-    return ordered_sum(m.nodes.count, [&](std::size_t a) { return m.nodes.mass_mixture[a]; });
+    return ordered_sum(m.state.nodes.count,
+                       [&](std::size_t a) { return m.state.nodes.mass_mixture[a]; });
   };
   auto point_mass = [&] {
-    return ordered_sum(m.points.count, [&](std::size_t p) { return m.point_mass[p]; });
+    return ordered_sum(m.state.points.count,
+                       [&](std::size_t p) { return m.scratch.point_mass[p]; });
   };
   auto solid_mass = [&] {
-    return ordered_sum(m.points.count, [&](std::size_t p) {
-      return (1.0 - m.points.porosity[p]) * m.solid_density * m.points.volume[p];
+    return ordered_sum(m.state.points.count, [&](std::size_t p) {
+      return (1.0 - m.state.points.porosity[p]) * m.settings.solid_density *
+             m.state.points.volume[p];
     });
   };
   const double solid0 = solid_mass();
   EXPECT_NEAR(nodal_mass(), point_mass(), 1e-12 * point_mass());
   const double A[2][2] = {{0.9, 0.1}, {0.0, 0.8}};
   map_nodes(m, A, 0.0, 0.0);
-  update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
-                       m.grain_bulk_modulus);
-  reconnect(m);
-  lump_masses(m);
+  update_pore_pressure(m.state.points, m.scratch.delta_ln_J, m.scratch.delta_div_w,
+                       m.settings.water_bulk_modulus, m.settings.grain_bulk_modulus);
+  reconnect(m.state, m.settings, m.boundaries);
+  lump_masses(m.state, m.settings, m.scratch);
   EXPECT_NEAR(nodal_mass(), point_mass(), 1e-12 * point_mass());
   EXPECT_NEAR(solid_mass(), solid0, 1e-12 * solid0);
-  EXPECT_LT(point_mass(), ordered_sum(m.points.count, [&](std::size_t p) {
-              return m.points.volume0[p] * (0.3 * 1000.0 + 0.7 * 2700.0);
+  EXPECT_LT(point_mass(), ordered_sum(m.state.points.count, [&](std::size_t p) {
+              return m.state.points.volume0[p] * (0.3 * 1000.0 + 0.7 * 2700.0);
             }));  // water left the compressed body
 }
 
@@ -116,22 +120,24 @@ TEST(Kinematics, PrestressedBodyRotatesObjectively) {
   Model m = block();
   const double S[2][2] = {{1.05, 0.0}, {0.02, 0.97}};
   map_nodes(m, S, 0.0, 0.0);
-  effective_stress(m);
-  const Array sxx = m.points.sxx, syy = m.points.syy, sxy = m.points.sxy, szz = m.points.szz;
-  reconnect(m);  // shape functions at the stretched configuration, as every step does
+  effective_stress(m.state.points, m.settings, m.scratch);
+  const Array sxx = m.state.points.sxx, syy = m.state.points.syy, sxy = m.state.points.sxy,
+              szz = m.state.points.szz;
+  reconnect(m.state, m.settings,
+            m.boundaries);  // shape functions at the stretched configuration, as every step does
   const double t = 0.9, c = std::cos(t), s = std::sin(t);
   const double R[2][2] = {{c, -s}, {s, c}};
   map_nodes(m, R, 0.0, 0.0);
-  effective_stress(m);
-  for (std::size_t p = 0; p < m.points.count; ++p) {
+  effective_stress(m.state.points, m.settings, m.scratch);
+  for (std::size_t p = 0; p < m.state.points.count; ++p) {
     const double scale = std::abs(sxx[p]) + std::abs(syy[p]) + std::abs(sxy[p]);
-    EXPECT_NEAR(m.points.sxx[p], c * c * sxx[p] - 2 * c * s * sxy[p] + s * s * syy[p],
+    EXPECT_NEAR(m.state.points.sxx[p], c * c * sxx[p] - 2 * c * s * sxy[p] + s * s * syy[p],
                 1e-10 * scale);
-    EXPECT_NEAR(m.points.syy[p], s * s * sxx[p] + 2 * c * s * sxy[p] + c * c * syy[p],
+    EXPECT_NEAR(m.state.points.syy[p], s * s * sxx[p] + 2 * c * s * sxy[p] + c * c * syy[p],
                 1e-10 * scale);
-    EXPECT_NEAR(m.points.sxy[p], c * s * (sxx[p] - syy[p]) + (c * c - s * s) * sxy[p],
+    EXPECT_NEAR(m.state.points.sxy[p], c * s * (sxx[p] - syy[p]) + (c * c - s * s) * sxy[p],
                 1e-10 * scale);
-    EXPECT_NEAR(m.points.szz[p], szz[p], 1e-10 * scale);
+    EXPECT_NEAR(m.state.points.szz[p], szz[p], 1e-10 * scale);
   }
 }
 
@@ -145,17 +151,17 @@ TEST(Kinematics, PrestressedBodyRotatesObjectively) {
 // which is zero for a uniform velocity only. Both identities are checked at every step.
 TEST(Kinematics, PrestrainedFreeBodyVibratesWithZeroNetForceAndBalancedMomentum) {
   Model m = block();
-  Nodes& n = m.nodes;
+  Nodes& n = m.state.nodes;
   for (std::size_t a = 0; a < n.count; ++a) {
     const double x = n.x[a], y = n.y[a];
     n.ux[a] = n.dux[a] = 0.01 * x + 0.004 * std::sin(3.0 * y) * x;
     n.uy[a] = n.duy[a] = -0.008 * y + 0.003 * std::cos(2.0 * x);
     n.dwx[a] = n.dwy[a] = 0.0;
   }
-  move(m.nodes, m.points, m.shape);
-  deform(m.points, m.nodes, m.shape, m.delta_ln_J, m.delta_div_w);
-  update_pore_pressure(m.points, m.delta_ln_J, m.delta_div_w, m.water_bulk_modulus,
-                       m.grain_bulk_modulus);
+  move(m.state.nodes, m.state.points, m.state.shape);
+  deform(m.state.points, m.state.nodes, m.state.shape, m.scratch.delta_ln_J, m.scratch.delta_div_w);
+  update_pore_pressure(m.state.points, m.scratch.delta_ln_J, m.scratch.delta_div_w,
+                       m.settings.water_bulk_modulus, m.settings.grain_bulk_modulus);
   initialise(m);  // the shape table, masses and stress of the pre-strained configuration
   for (std::size_t a = 0; a < n.count; ++a) {
     n.vx[a] = 2.0;

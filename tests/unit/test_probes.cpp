@@ -57,7 +57,7 @@ std::array<double, 2> affine(double x, double y) {
 // Nodes and points to x = A x0 + b (u = x - x0, v = 2 u), pore pressure linear in the
 // current position; then the shape table at the new configuration, as after a step.
 void deform_affinely(Model& m) {
-  Nodes& n = m.nodes;
+  Nodes& n = m.state.nodes;
   for (std::size_t a = 0; a < n.count; ++a) {
     const auto x = affine(n.x0[a], n.y0[a]);
     n.x[a] = x[0];
@@ -69,7 +69,7 @@ void deform_affinely(Model& m) {
     n.wx[a] = -0.5 * n.ux[a];
     n.wy[a] = 0.25 * n.uy[a];
   }
-  Points& p = m.points;
+  Points& p = m.state.points;
   for (std::size_t i = 0; i < p.count; ++i) {
     const auto x = affine(p.x0[i], p.y0[i]);
     p.x[i] = x[0];
@@ -77,7 +77,7 @@ void deform_affinely(Model& m) {
     p.pore_pressure[i] = 1e4 + 3e3 * x[0] - 7e3 * x[1];
     p.sxx[i] = -2e4 + 1e3 * x[1];
   }
-  reconnect(m);
+  reconnect(m.state, m.settings, m.boundaries);
 }
 
 }  // namespace
@@ -164,12 +164,12 @@ TEST(Probes, InterpolateAveragesOutTheZigzagOfTheTwoPointsOfACell) {
     }
   }
   Block b = block(specs);
-  for (std::size_t i = 0; i < b.m.points.count; ++i)
-    b.m.points.pore_pressure[i] = i % 2 == 0 ? 1.0 : -1.0;
+  for (std::size_t i = 0; i < b.m.state.points.count; ++i)
+    b.m.state.points.pore_pressure[i] = i % 2 == 0 ? 1.0 : -1.0;
   Probes probes(b.scene, b.m, b.mesh);
   std::vector<double> values;
   probes.sample(b.m, values);
-  const double r = b.m.lme.support_radius();
+  const double r = b.m.settings.lme.support_radius();
   double interior = 0.0, boundary = 0.0, nearest = 1.0;
   int interior_count = 0;
   for (std::size_t k = 0; k < values.size(); k += 2) {
@@ -194,37 +194,38 @@ TEST(Probes, NearestReadsTheNearestPointOrNodeAndSaysWhich) {
       block({probe("p", "pore_pressure", 0.73, 0.41, false), probe("u", "u", 0.73, 0.41, false)});
   Probes probes(b.scene, b.m, b.mesh);
   std::size_t point = 0, node = 0;
-  for (std::size_t i = 0; i < b.m.points.count; ++i) {
-    if (std::hypot(b.m.points.x0[i] - 0.73, b.m.points.y0[i] - 0.41) <
-        std::hypot(b.m.points.x0[point] - 0.73, b.m.points.y0[point] - 0.41))
+  for (std::size_t i = 0; i < b.m.state.points.count; ++i) {
+    if (std::hypot(b.m.state.points.x0[i] - 0.73, b.m.state.points.y0[i] - 0.41) <
+        std::hypot(b.m.state.points.x0[point] - 0.73, b.m.state.points.y0[point] - 0.41))
       point = i;
   }
-  for (std::size_t a = 0; a < b.m.nodes.count; ++a) {
-    if (std::hypot(b.m.nodes.x0[a] - 0.73, b.m.nodes.y0[a] - 0.41) <
-        std::hypot(b.m.nodes.x0[node] - 0.73, b.m.nodes.y0[node] - 0.41))
+  for (std::size_t a = 0; a < b.m.state.nodes.count; ++a) {
+    if (std::hypot(b.m.state.nodes.x0[a] - 0.73, b.m.state.nodes.y0[a] - 0.41) <
+        std::hypot(b.m.state.nodes.x0[node] - 0.73, b.m.state.nodes.y0[node] - 0.41))
       node = a;
   }
   deform_affinely(b.m);
   std::vector<double> values;
   probes.sample(b.m, values);
-  EXPECT_EQ(values[0], b.m.points.pore_pressure[point]);
-  EXPECT_EQ(values[1], b.m.nodes.ux[node]);
-  EXPECT_EQ(values[2], b.m.nodes.uy[node]);
+  EXPECT_EQ(values[0], b.m.state.points.pore_pressure[point]);
+  EXPECT_EQ(values[1], b.m.state.nodes.ux[node]);
+  EXPECT_EQ(values[2], b.m.state.nodes.uy[node]);
   const nlohmann::ordered_json summary = probes.summary(b.m);
   EXPECT_EQ(summary[0]["sample"], "nearest");
   EXPECT_EQ(summary[0]["material_point"].get<std::size_t>(), point);
-  EXPECT_EQ(summary[0]["position0"][0].get<double>(), b.m.points.x0[point]);
-  EXPECT_EQ(summary[0]["position"][1].get<double>(), b.m.points.y[point]);
+  EXPECT_EQ(summary[0]["position0"][0].get<double>(), b.m.state.points.x0[point]);
+  EXPECT_EQ(summary[0]["position"][1].get<double>(), b.m.state.points.y[point]);
   EXPECT_EQ(summary[1]["node"].get<std::size_t>(), node);
 }
 
 // The fit alone: exact for linear fields, weights a partition of unity and first moments zero.
 TEST(Probes, PointFitReproducesLinearFields) {
   Block b = block({});
-  const Points& p = b.m.points;
+  const Points& p = b.m.state.points;
   for (const auto& [x, y] : {std::make_pair(0.91, 0.52), std::make_pair(0.0, 0.0),
                              std::make_pair(2.0, 0.5), std::make_pair(1.0, 1.0)}) {
-    const PointFit fit = fit_points(p, x, y, b.m.lme.support_radius(), b.m.lme.beta());
+    const PointFit fit =
+        fit_points(p, x, y, b.m.settings.lme.support_radius(), b.m.settings.lme.beta());
     double sum = 0.0, mx = 0.0, my = 0.0;
     for (std::size_t k = 0; k < fit.point.size(); ++k) {
       sum += fit.coefficient[k];

@@ -1,0 +1,32 @@
+// Per-step scratch of the explicit step: quantities one phase hands to a later one of the same
+// step, and the step's damping, drag and dashpot forces for the energy balance. Every entry is
+// rewritten before it is read within a step, so none of it belongs to the state.
+#pragma once
+
+#include <array>
+
+#include "core/state.hpp"
+
+namespace otm {
+
+struct Scratch {
+  Array delta_ln_J, delta_div_w;                                                   // phase 3 -> 4
+  Array point_mass, point_water_mass, point_water_mass_over_n, point_drag;         // phase 6
+  Array total_stress_xx_V, total_stress_yy_V, total_stress_xy_V, pore_pressure_V;  // phase 7
+
+  // Phase 4 with nodal pressure smoothing: point dp V and the nodal projection of dp.
+  Array pressure_increment_V, node_pressure_increment;
+  Array plastic_dissipation;  // phase 7: V0 tau : delta eps^p of the step per point [J/m]
+
+  // Drag force on the relative flow (x, y) of the current step, for the energy balance.
+  std::array<Array, 2> drag_force;
+  // Mass-damping force alpha M v per dof of the current step (u_x, u_y, w_x, w_y), likewise.
+  std::array<Array, 4> damping_force;
+  // Dashpot force of the absorbing boundaries on u (x, y) of the current step [N].
+  std::array<Array, 2> dashpot_force;
+
+  // Sized for np points and nn nodes, zero.
+  void resize(std::size_t np, std::size_t nn, bool nodal_pressure_smoothing);
+};
+
+}  // namespace otm
