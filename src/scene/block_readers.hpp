@@ -1,0 +1,60 @@
+// Internal to the scene reader: one reader per block of the scene (input/README.md), called by
+// build_scene (scene.cpp). Each reads the block's JSON value `j` at `loc` and throws SceneError
+// on bad input; those that check boundary names or probe points take the Body that the geometry
+// reader returns.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scene/reader_support.hpp"
+#include "scene/scene.hpp"
+#include "scene/time_function.hpp"
+
+namespace otm::scene_reader {
+
+// The body outline (counter-clockwise) and its boundary names, for the checks on boundary
+// names and probe points. A mesh file is only read by the mesher, so both stay unknown.
+struct Body {
+  bool known = false;
+  std::vector<Point> outline;
+  std::vector<std::string> boundary_names;
+  std::string description;
+};
+
+// Inside or on the boundary (within a tolerance relative to the body size).
+bool contains(const std::vector<Point>& outline, const Point& p);
+
+// read_geometry.cpp: fills `g`; a mesh file path is resolved against `scene_file`'s folder.
+Body parse_geometry(const json& j, const Loc& loc, const std::string& scene_file, GeometrySpec& g);
+
+// read_time.cpp
+TimeFunction parse_time_function(const json& j, const Loc& loc);
+TimeFunction optional_time_function(Obj& o);  // o's key "time_function", else constant
+TimeSpec parse_time(const json& j, const Loc& loc);
+
+// read_soil.cpp, read_water.cpp
+SoilSpec parse_soil(const json& j, const Loc& loc);
+WaterSpec parse_water(const json& j, const Loc& loc);
+
+// read_boundaries.cpp. check_boundary fails unless `name` is a boundary of a known body.
+void check_boundary(const std::string& name, const Loc& loc, const Body& body);
+std::map<std::string, BoundarySpec> parse_boundaries(const json& j, const Loc& loc,
+                                                     const Body& body, bool has_water);
+std::vector<std::array<std::string, 2>> parse_tied(const json& j, const Loc& loc, const Body& body);
+std::vector<LoadSpec> parse_loads(const json& j, const Loc& loc, const Body& body);
+
+// read_lme.cpp, read_solver.cpp
+LmeSpec parse_lme(const json& j, const Loc& loc);
+SolverSpec parse_solver(const json& j, const Loc& loc);
+
+// read_output.cpp: `j` is nullptr when the scene has no "output" block (defaults).
+OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double end_time);
+
+// read_initial_state.cpp: checks against the blocks read before (soil, water, gravity) and
+// whether the scene has the key "initial".
+GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s, bool has_initial);
+
+}  // namespace otm::scene_reader

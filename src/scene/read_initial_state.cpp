@@ -1,0 +1,52 @@
+// The initial_state block: the geostatic stage and its settling.
+#include "scene/block_readers.hpp"
+
+namespace otm::scene_reader {
+
+// "initial_state": {"type": "geostatic", ...} (reference §5). Needs a state-based soil model
+// and vertical gravity, and excludes "initial".
+GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s, bool has_initial) {
+  enum class Type { geostatic };
+  static const EnumTable<Type> kTypes = {{"geostatic", Type::geostatic}};
+  peek_enum(j, loc, "type", kTypes);
+  Obj o(j, loc, {"type", "water_table", "K0", "settling"}, "for type \"geostatic\"");
+  const json& type = o.get("type");
+  if (s.soil.model == SoilSpec::Model::neo_hookean_compaction ||
+      s.soil.model == SoilSpec::Model::hencky_cauchy)
+    o.at("type").fail(type,
+                      "needs a state-based soil model (the stress is kept when the displacements "
+                      "are reset); soil.model \"neo_hookean_compaction\" and \"hencky_cauchy\" "
+                      "are total models; allowed soil.model \"hencky\" or \"drucker_prager\"");
+  if (!s.has_water)
+    o.at("type").fail(type,
+                      "needs a \"water\" block (the stage sets hydrostatic pore pressures); "
+                      "allowed in saturated scenes only");
+  if (!(s.gravity[0] == 0.0 && s.gravity[1] < 0.0))
+    o.at("type").fail(type, "needs vertical gravity; gravity is [" + fmt(s.gravity[0]) + ", " +
+                                fmt(s.gravity[1]) + "]; allowed gravity [0, gy] with gy < 0");
+  if (has_initial)
+    o.at("type").fail(type,
+                      "conflicts with the key \"initial\" (the geostatic stage sets the pore "
+                      "pressure); allowed only one of initial, initial_state");
+  GeostaticSpec g;
+  g.water_table = o.number("water_table");
+  g.K0 = o.optional_number("K0");
+  if (g.K0) check_positive(*g.K0, o.at("K0"));
+  const Loc sloc = o.at("settling");
+  Obj settling(o.get("settling"), sloc,
+               {"mass_damping", "velocity_tolerance", "min_time", "max_time"});
+  g.settling_damping = settling.positive("mass_damping");
+  g.velocity_tolerance = settling.positive_or("velocity_tolerance", g.velocity_tolerance);
+  g.min_time = settling.optional_number("min_time");
+  if (g.min_time) check_positive(*g.min_time, settling.at("min_time"));
+  g.max_time = settling.positive("max_time");
+  if (g.min_time && *g.min_time > g.max_time)
+    settling.at("min_time")
+        .fail(fmt(*g.min_time) +
+              " is out of range; allowed min_time <= max_time = " + fmt(g.max_time));
+  settling.finish();
+  o.finish();
+  return g;
+}
+
+}  // namespace otm::scene_reader

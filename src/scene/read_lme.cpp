@@ -1,0 +1,50 @@
+// The lme block: the shape functions' locality, support, neighbour search and metric.
+#include <cmath>
+
+#include "scene/block_readers.hpp"
+
+namespace otm::scene_reader {
+
+namespace {
+
+// Largest LME support radius [spacings] and neighbour-bin skin [support radii].
+constexpr double kMaxSupportRadius = 10.0;
+constexpr double kMaxSkin = 10.0;
+
+}  // namespace
+
+LmeSpec parse_lme(const json& j, const Loc& loc) {
+  using S = LmeSpec::Search;
+  static const EnumTable<S> kSearch = {{"cell_list", S::cell_list}, {"kd_tree", S::kd_tree}};
+  static const EnumTable<LmeMetric> kMetric = {{"isotropic", LmeMetric::isotropic},
+                                               {"deformation", LmeMetric::deformation},
+                                               {"elastic", LmeMetric::elastic}};
+  Obj o(j, loc, {"gamma", "tolerance", "search", "skin", "metric"});
+  LmeSpec l;
+  l.metric = o.enumeration_or("metric", kMetric, l.metric);
+  l.gamma = o.positive_or("gamma", l.gamma);
+  l.tolerance = o.number_or("tolerance", l.tolerance);
+  check_open(l.tolerance, o.at("tolerance"), 0.0, 1.0);
+  // The support radius h sqrt(-ln(tolerance) / gamma) must reach the corners of a point's own
+  // triangle (at least one spacing; beyond gamma = -ln(tolerance) points are left with fewer
+  // than three neighbours and their shape functions fail) and stays within kMaxSupportRadius
+  // spacings (100 times the neighbours of a radius of one spacing).
+  const double log_tolerance = -std::log(l.tolerance);
+  const double radius = std::sqrt(log_tolerance / l.gamma);  // in spacings
+  if (!(radius >= 1.0 && radius <= kMaxSupportRadius))
+    o.at("gamma").fail(fmt(l.gamma) + " gives a support radius of " + fmt6(radius) +
+                       " spacings (with tolerance " + fmt(l.tolerance) + "); allowed " +
+                       fmt6(log_tolerance / (kMaxSupportRadius * kMaxSupportRadius)) +
+                       " <= gamma <= " + fmt6(log_tolerance) +
+                       " = -ln(tolerance), a support radius of 1 to " + fmt6(kMaxSupportRadius) +
+                       " spacings");
+  l.search = o.enumeration_or("search", kSearch, l.search);
+  l.skin = o.positive_or("skin", l.skin);
+  if (!(l.skin <= kMaxSkin))
+    o.at("skin").fail(fmt(l.skin) + " is out of range; allowed 0 < skin <= " + fmt6(kMaxSkin) +
+                      " (a fraction of the support radius)");
+  o.finish();
+  return l;
+}
+
+}  // namespace otm::scene_reader
