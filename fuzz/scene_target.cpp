@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "solver/check_report.hpp"
 #include "solver/run.hpp"
 
 extern "C" int otmsoil_fuzz_stage;

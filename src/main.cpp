@@ -3,12 +3,14 @@
 //
 //   otmsoil run SCENE.json [--out DIR] [--threads N] [--set key.path=value ...]
 //   otmsoil check SCENE.json [--set key.path=value ...]
+//   otmsoil resume OUT_DIR [--threads N]
 //
 // `run` writes points.pvd / nodes.pvd (open in ParaView), probes.csv and summary.json into
 // DIR (default output/<scene name>). `check` validates the scene and prints the derived
-// quantities and time step without running. Exit codes: 0 ok, 1 I/O or internal error,
-// 2 bad input, 3 run stopped (unstable or numerical failure). The scene format is in
-// input/README.md.
+// quantities and time step without running. `resume` continues the run of OUT_DIR from its
+// last checkpoint. Exit codes: 0 ok, 1 I/O or internal error, 2 bad input, 3 run stopped
+// (unstable or numerical failure), 130 / 143 interrupted by SIGINT / SIGTERM (checkpoint
+// written). The scene format is in input/README.md.
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "solver/check_report.hpp"
 #include "solver/run.hpp"
 
 namespace {
@@ -23,7 +26,8 @@ namespace {
 void usage(std::FILE* to) {
   std::fputs(
       "usage: otmsoil run SCENE.json [--out DIR] [--threads N] [--set key.path=value ...]\n"
-      "       otmsoil check SCENE.json [--set key.path=value ...]\n",
+      "       otmsoil check SCENE.json [--set key.path=value ...]\n"
+      "       otmsoil resume OUT_DIR [--threads N]\n",
       to);
 }
 
@@ -40,10 +44,11 @@ CommandLine parse(int argc, char** argv) {
   CommandLine c;
   if (argc < 3) throw otm::SceneError("otmsoil: missing command or scene file");
   c.command = argv[1];
-  if (c.command != "run" && c.command != "check") {
+  if (c.command != "run" && c.command != "check" && c.command != "resume") {
     throw otm::SceneError("otmsoil: unknown command \"" + otm::excerpt(c.command) +
-                          "\"; allowed: run, check");
+                          "\"; allowed: run, check, resume");
   }
+  const bool runs = c.command != "check";
   c.scene = argv[2];
   for (int i = 3; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -53,7 +58,7 @@ CommandLine parse(int argc, char** argv) {
     };
     if (arg == "--out" && c.command == "run") {
       c.out = value();
-    } else if (arg == "--threads" && c.command == "run") {
+    } else if (arg == "--threads" && runs) {
       const std::string v = value();
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);
@@ -62,13 +67,24 @@ CommandLine parse(int argc, char** argv) {
                               "\"; allowed: an integer from 1 to " + std::to_string(kMaxThreads));
       }
       c.threads = static_cast<int>(n);
-    } else if (arg == "--set") {
+    } else if (arg == "--set" && c.command != "resume") {
       c.overrides.push_back(value());
     } else {
       throw otm::SceneError("otmsoil: unknown option \"" + otm::excerpt(arg) + "\"");
     }
   }
   return c;
+}
+
+// The last line of a run on stderr; returns its exit code.
+int report(const otm::RunResult& r) {
+  if (r.exit_code != otm::kExitOk) {
+    std::fprintf(stderr, "otmsoil: %s\n", r.message.c_str());
+  } else {
+    std::fprintf(stderr, "otmsoil: %s: %ld steps to t = %g s; output in %s\n", r.status.c_str(),
+                 r.steps, r.time, r.output_dir.c_str());
+  }
+  return r.exit_code;
 }
 
 }  // namespace
@@ -80,22 +96,16 @@ int main(int argc, char** argv) {
   }
   try {
     const CommandLine cl = parse(argc, argv);
+    otm::RunOptions options;
+    options.output_dir = cl.out;
+    options.threads = cl.threads;
+    if (cl.command == "resume") return report(otm::resume_run(cl.scene, options));
     const otm::Scene scene = otm::load_scene(cl.scene, cl.overrides);
     if (cl.command == "check") {
       std::cout << otm::check_report(scene);
       return otm::kExitOk;
     }
-    otm::RunOptions options;
-    options.output_dir = cl.out;
-    options.threads = cl.threads;
-    const otm::RunResult r = otm::run_scene(scene, options);
-    if (r.exit_code != otm::kExitOk) {
-      std::fprintf(stderr, "otmsoil: %s\n", r.message.c_str());
-    } else {
-      std::fprintf(stderr, "otmsoil: %s: %ld steps to t = %g s; output in %s\n", r.status.c_str(),
-                   r.steps, r.time, r.output_dir.c_str());
-    }
-    return r.exit_code;
+    return report(otm::run_scene(scene, options));
   } catch (const otm::SceneError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     if (argc < 3) usage(stderr);

@@ -125,6 +125,8 @@ struct NeighbourSearch::Impl {
   BuiltPositions built_positions{&x_built, &y_built};
   std::unique_ptr<KdTree> tree;
 
+  // The bins or the tree of the build positions (x == x_built).
+  void build(Method method, double radius, double skin);
   void build_cells(double radius, double skin);
   void refresh_cell_positions();
   void query_cells(double qx, double qy, double radius2, std::vector<int>& out) const;
@@ -201,6 +203,15 @@ void NeighbourSearch::Impl::build_cells(double radius, double skin) {
   cell_x.resize(n);
   cell_y.resize(n);
   refresh_cell_positions();
+}
+
+void NeighbourSearch::Impl::build(Method method, double radius, double skin) {
+  if (method == Method::cell_list) {
+    build_cells(radius, skin);
+  } else {
+    tree =
+        std::make_unique<KdTree>(2, built_positions, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  }
 }
 
 void NeighbourSearch::Impl::refresh_cell_positions() {
@@ -292,15 +303,30 @@ bool NeighbourSearch::update(const std::vector<double>& node_x, const std::vecto
   }
   s.x_built = s.x;
   s.y_built = s.y;
-  if (method_ == Method::cell_list) {
-    s.build_cells(radius_, skin_);
-  } else {
-    s.tree = std::make_unique<KdTree>(2, s.built_positions,
-                                      nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  }
+  s.build(method_, radius_, skin_);
   s.built = true;
   ++rebuilds_;
   return true;
+}
+
+NeighbourSearch::Snapshot NeighbourSearch::snapshot() const {
+  const Impl& s = *impl_;
+  return {s.x_built, s.y_built, s.x, s.y, s.built, rebuilds_};
+}
+
+void NeighbourSearch::restore(const Snapshot& snapshot) {
+  Impl& s = *impl_;
+  s.x_built = snapshot.x_built;
+  s.y_built = snapshot.y_built;
+  s.x = snapshot.x_built;
+  s.y = snapshot.y_built;
+  s.built = snapshot.built;
+  s.tree.reset();
+  if (s.built) s.build(method_, radius_, skin_);
+  s.x = snapshot.x;
+  s.y = snapshot.y;
+  if (s.built && method_ == Method::cell_list) s.refresh_cell_positions();
+  rebuilds_ = snapshot.rebuilds;
 }
 
 void NeighbourSearch::query(double x, double y, std::vector<int>& out) const {

@@ -38,6 +38,18 @@ class NeighbourSearch {
   double radius() const { return radius_; }
   long rebuilds() const { return rebuilds_; }
 
+  // What a checkpoint holds to restore the search exactly: the node positions of the last
+  // build and of the last update(), and the rebuild count.
+  struct Snapshot {
+    std::vector<double> x_built, y_built, x, y;
+    bool built = false;
+    long rebuilds = 0;
+  };
+  Snapshot snapshot() const;
+  // Rebuilds the bins (or the tree) from the snapshot's build positions, as update() built
+  // them, then takes its current positions.
+  void restore(const Snapshot& snapshot);
+
  private:
   struct Impl;
   Method method_;

@@ -43,6 +43,9 @@ struct Nodes {
   std::array<Array, 4> reaction;  // support force on prescribed dofs [N]
 
   void resize(std::size_t n);
+  // Every array above, in declaration order (checkpoints write them all).
+  std::vector<const Array*> arrays() const;
+  std::vector<Array*> arrays();
 };
 
 struct Points {
@@ -77,6 +80,10 @@ struct Points {
   Array dFxx, dFxy, dFyx, dFyy;
 
   void resize(std::size_t n);
+  // Every double array above, in declaration order (checkpoints write them all, and
+  // return_mode beside them).
+  std::vector<const Array*> arrays() const;
+  std::vector<Array*> arrays();
 };
 
 }  // namespace otm

@@ -17,6 +17,8 @@
 #include <system_error>
 #include <utility>
 
+#include "io/atomic_file.hpp"
+
 namespace otm {
 namespace {
 
@@ -122,15 +124,18 @@ void VtuSeries::write(double time, std::size_t count, const double* x, const dou
     grid->SetCells(VTK_VERTEX, vertex_cells(count));
   for (const FieldView& field : fields) grid->GetPointData()->AddArray(field_array(field, count));
 
+  // Written beside its place and renamed, so that a killed run leaves no half frame.
+  const std::string temporary = path.string() + ".tmp";
   auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
-  writer->SetFileName(path.string().c_str());
+  writer->SetFileName(temporary.c_str());
   writer->SetInputData(grid);
   writer->SetCompressorTypeToZLib();
   writer->SetHeaderTypeToUInt64();  // 32-bit headers would limit a block to 4 GiB
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   if (writer->Write() != 1 || writer->GetErrorCode() != 0)
-    throw std::runtime_error("cannot write " + path.string());
+    throw std::runtime_error("cannot write " + temporary);
+  replace_with(temporary, path.string());
 
   times_.push_back(time);
   files_.push_back(relative_file);
@@ -157,9 +162,23 @@ void VtuSeries::write_pvd() const {
   }
   // The rename replaces the old collection atomically, so readers never see
   // half a file.
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) throw std::runtime_error("cannot write " + path.string() + ": " + error.message());
+  replace_with(temporary.string(), path.string());
+}
+
+void VtuSeries::save(BinaryWriter& out) const {
+  out.put(times_);
+  out.put(static_cast<std::uint64_t>(files_.size()));
+  for (const std::string& file : files_) out.put(file);
+}
+
+void VtuSeries::load(BinaryReader& in) {
+  in.get(times_);
+  files_.resize(static_cast<std::size_t>(in.get<std::uint64_t>()));
+  if (files_.size() != times_.size())
+    throw CheckpointError("frame list: " + std::to_string(times_.size()) + " times for " +
+                          std::to_string(files_.size()) + " files");
+  for (std::string& file : files_) in.get(file);
+  write_pvd();
 }
 
 // ---------------------------------------------------------------------------------------
@@ -181,6 +200,30 @@ CsvTable::CsvTable(const std::string& path, const std::vector<std::string>& colu
   for (const std::string& column : columns) header += "," + column;
   header += "\n";
   if (std::fputs(header.c_str(), impl_->file) < 0) throw std::runtime_error("cannot write " + path);
+}
+
+CsvTable::CsvTable(const std::string& path, const std::vector<std::string>& columns,
+                   std::uint64_t resume_at)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  impl_->columns = columns.size();
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(path, error);
+  if (error || size < resume_at)
+    throw CheckpointError(
+        path + ": " +
+        (error ? error.message()
+               : "shorter than the checkpoint's " + std::to_string(resume_at) + " bytes"));
+  fs::resize_file(path, resume_at, error);
+  if (error) throw std::runtime_error("cannot truncate " + path + ": " + error.message());
+  impl_->file = std::fopen(path.c_str(), "a");
+  if (!impl_->file) throw std::runtime_error("cannot write " + path);
+}
+
+std::uint64_t CsvTable::bytes() const {
+  const long at = std::ftell(impl_->file);
+  if (at < 0) throw std::runtime_error("cannot write " + impl_->path);
+  return static_cast<std::uint64_t>(at);
 }
 
 CsvTable::~CsvTable() {

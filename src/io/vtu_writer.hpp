@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "io/binary_stream.hpp"
+
 namespace otm {
 
 // A named field on the series' points: 1 component (scalar), 3 (vector; pass the in-plane
@@ -32,6 +34,11 @@ class VtuSeries {
 
   std::size_t frames() const { return times_.size(); }
 
+  // The frame list, for checkpoints; load() rewrites the collection file with it (the frames
+  // written after the checkpoint drop out, and are written again).
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
+
  private:
   void write_pvd() const;
   std::string directory_, basename_;
@@ -43,7 +50,12 @@ class VtuSeries {
 class CsvTable {
  public:
   CsvTable(const std::string& path, const std::vector<std::string>& columns);
+  // Continues an existing table (a resumed run): truncated to `resume_at` bytes, then appended.
+  CsvTable(const std::string& path, const std::vector<std::string>& columns,
+           std::uint64_t resume_at);
   ~CsvTable();
+  // Bytes written so far (after flush(): the file's size).
+  std::uint64_t bytes() const;
   void row(double time, const std::vector<double>& values);
   void flush();
 

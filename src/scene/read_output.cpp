@@ -73,6 +73,13 @@ void check_frame_count(double interval, const Loc& loc, double end_time) {
 
 }  // namespace
 
+// Both keys of an either-or pair (steps or simulated time) are given: fails at the second.
+[[noreturn]] void conflicting(const Obj& o, const std::string& steps, const std::string& seconds,
+                              double value) {
+  o.at(seconds).fail(fmt(value) + " conflicts with output." + steps + "; allowed only one of " +
+                     steps + ", " + seconds);
+}
+
 OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double end_time) {
   OutputSpec out;
   if (j == nullptr) {
@@ -80,20 +87,33 @@ OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double 
     check_frame_count(out.interval, loc / "interval", end_time);
     return out;
   }
-  Obj o(*j, loc, {"every", "interval", "vtu", "probe_every", "probes"});
+  Obj o(*j, loc,
+        {"every", "interval", "vtu", "probe_every", "probes", "checkpoint_every",
+         "checkpoint_interval"});
   const auto every = o.optional_integer("every", 1);
   const auto interval = o.optional_number("interval");
-  if (every && interval)
-    o.at("interval")
-        .fail(fmt(*interval) +
-              " conflicts with output.every; allowed only one of "
-              "every, interval");
+  if (every && interval) conflicting(o, "every", "interval", *interval);
   if (interval) check_positive(*interval, o.at("interval"));
   out.every = every.value_or(0);
   out.interval = every ? 0.0 : interval.value_or(end_time / 50.0);
   if (!every) check_frame_count(out.interval, o.at("interval"), end_time);
   if (const json* v = o.find("vtu")) out.vtu = to_bool(*v, o.at("vtu"));
   out.probe_every = o.optional_integer("probe_every", 1).value_or(out.probe_every);
+  const auto checkpoint_every = o.optional_integer("checkpoint_every", 1);
+  const auto checkpoint_interval = o.optional_number("checkpoint_interval");
+  if (checkpoint_every && checkpoint_interval)
+    conflicting(o, "checkpoint_every", "checkpoint_interval", *checkpoint_interval);
+  if (checkpoint_interval) {
+    check_positive(*checkpoint_interval, o.at("checkpoint_interval"));
+    if (!(end_time / *checkpoint_interval <= kMaxFrames))
+      o.at("checkpoint_interval")
+          .fail(fmt(*checkpoint_interval) + " gives " + fmt6(end_time / *checkpoint_interval) +
+                " checkpoints over time.end = " + fmt(end_time) +
+                " s; allowed checkpoint_interval >= time.end / " + fmt6(kMaxFrames) + " = " +
+                fmt6(end_time / kMaxFrames));
+  }
+  out.checkpoint_every = checkpoint_every.value_or(0);
+  out.checkpoint_interval = checkpoint_interval.value_or(0.0);
   if (const json* probes = o.find("probes")) {
     const Loc ploc = o.at("probes");
     if (!probes->is_array()) wrong_type(*probes, ploc, "an array of probes");

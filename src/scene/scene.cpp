@@ -96,11 +96,37 @@ Scene build_scene(const json& root, const std::string& file) {
 }  // namespace
 }  // namespace scene_reader
 
+namespace {
+
+// The values of every "file" key (mesh and record files), resolved against the scene's folder
+// as their readers resolve them.
+void collect_input_files(const scene_reader::json& value, const std::string& scene_path,
+                         std::vector<std::string>& out) {
+  if (value.is_object()) {
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      if (it.key() == "file" && it.value().is_string()) {
+        std::filesystem::path file(it.value().get<std::string>());
+        if (file.is_relative()) file = std::filesystem::path(scene_path).parent_path() / file;
+        out.push_back(file.lexically_normal().string());
+      } else {
+        collect_input_files(it.value(), scene_path, out);
+      }
+    }
+  } else if (value.is_array()) {
+    for (const auto& element : value) collect_input_files(element, scene_path, out);
+  }
+}
+
+}  // namespace
+
 Scene parse_scene(const std::string& text, const std::string& path,
                   const std::vector<std::string>& overrides) {
   scene_reader::json root = scene_reader::parse_json(text, path);
   for (const auto& o : overrides) scene_reader::apply_override(root, o, path);
-  return scene_reader::build_scene(root, path);
+  Scene scene = scene_reader::build_scene(root, path);
+  scene.resolved_json = root.dump(-1, ' ', false, scene_reader::json::error_handler_t::replace);
+  collect_input_files(root, path, scene.input_files);
+  return scene;
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {

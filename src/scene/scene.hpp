@@ -182,11 +182,19 @@ struct OutputSpec {
   bool vtu = true;        // write points.pvd / nodes.pvd
   std::vector<ProbeSpec> probes;
   long probe_every = 1;  // probes.csv row every this many steps
+  // A checkpoint (checkpoint.bin, for `otmsoil resume`) every this many steps, or every this
+  // many seconds of simulated time; neither (0): only when a run is interrupted.
+  long checkpoint_every = 0;
+  double checkpoint_interval = 0.0;  // [s]
 };
 
 struct Scene {
   std::string file;  // the scene's path, for messages
   std::string name;  // file stem, default output folder name
+  // The scene after the --set overrides, as JSON text, and the files it reads (mesh and
+  // record files, resolved against the scene's folder): what a checkpoint holds and checks.
+  std::string resolved_json;
+  std::vector<std::string> input_files;
   GeometrySpec geometry;
   SoilSpec soil;
   // false when the scene has no "water" block: a dry, single-phase run (no w unknowns, no

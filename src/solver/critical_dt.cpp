@@ -309,4 +309,16 @@ double CriticalTimeStep::estimate(const Model& m, int iterations, bool seed_at_s
   return dt_critical_;
 }
 
+void CriticalTimeStep::save(BinaryWriter& out) const {
+  out.put(vector_);
+  out.put(dt_critical_);
+  out.put(estimates_);
+}
+
+void CriticalTimeStep::load(BinaryReader& in) {
+  in.get(vector_);
+  in.get(dt_critical_);
+  in.get(estimates_);
+}
+
 }  // namespace otm

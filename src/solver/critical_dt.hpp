@@ -5,6 +5,7 @@
 
 #include <array>
 
+#include "io/binary_stream.hpp"
 #include "solver/model.hpp"
 
 namespace otm {
@@ -21,6 +22,9 @@ struct StiffnessScratch {
 void apply_stiffness(const Model& m, const std::array<Array, 4>& x, std::array<Array, 4>& y,
                      StiffnessScratch& scratch);
 
+// Power iterations of a run's first estimate (from a cold start).
+inline constexpr int kFirstPowerIterations = 60;
+
 class CriticalTimeStep {
  public:
   // Runs `iterations` power iterations, warm-started from the previous eigenvector, and with
@@ -29,6 +33,9 @@ class CriticalTimeStep {
   double estimate(const Model& m, int iterations, bool seed_at_stiffest_point = false);
   double last() const { return dt_critical_; }
   long estimates() const { return estimates_; }
+  // The warm-start eigenvector, dt_crit and the estimate count, for checkpoints.
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
 
  private:
   std::array<Array, 4> vector_;  // current eigenvector guess (u_x, u_y, w_x, w_y)

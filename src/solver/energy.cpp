@@ -143,4 +143,20 @@ void EnergyMonitor::update_levels(const Model& m) {
   balance_.stored = stored_energy(m);
 }
 
+void EnergyMonitor::save(BinaryWriter& out) const {
+  out.put(balance_);
+  out.put(previous_external_);
+  out.put(previous_drag_);
+  out.put(previous_damping_);
+  out.put(previous_dashpot_);
+}
+
+void EnergyMonitor::load(BinaryReader& in) {
+  in.get(balance_);
+  in.get(previous_external_);
+  in.get(previous_drag_);
+  in.get(previous_damping_);
+  in.get(previous_dashpot_);
+}
+
 }  // namespace otm

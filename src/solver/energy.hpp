@@ -5,6 +5,7 @@
 
 #include <array>
 
+#include "io/binary_stream.hpp"
 #include "solver/model.hpp"
 
 namespace otm {
@@ -46,6 +47,9 @@ class EnergyMonitor {
   void accumulate_work(const Model& m);  // after every step: work and dissipation increments
   void update_levels(const Model& m);    // kinetic and stored energy now
   const EnergyBalance& balance() const { return balance_; }
+  // The accumulators and the previous step's forces, for checkpoints.
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
 
  private:
   EnergyBalance balance_;

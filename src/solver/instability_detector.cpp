@@ -44,4 +44,14 @@ std::optional<InstabilityDetector::Alarm> InstabilityDetector::check(const Array
                std::sqrt(mean_square_[worst_point])};
 }
 
+void InstabilityDetector::save(BinaryWriter& out) const {
+  out.put(mean_square_);
+  out.put(steps_above_);
+}
+
+void InstabilityDetector::load(BinaryReader& in) {
+  in.get(mean_square_);
+  in.get(steps_above_);
+}
+
 }  // namespace otm

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/state.hpp"
+#include "io/binary_stream.hpp"
 
 namespace otm {
 
@@ -36,6 +37,10 @@ class InstabilityDetector {
   // points above the threshold for kPersistence steps, the one with the largest excess (the
   // lowest index among equals, for any thread count).
   std::optional<Alarm> check(const Array& delta_ln_J);
+
+  // The running averages and persistence counts, for checkpoints.
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
 
  private:
   Array mean_square_;

@@ -313,4 +313,16 @@ nlohmann::ordered_json Probes::summary(const Model& m) const {
   return all;
 }
 
+void Probes::save(BinaryWriter& out) const {
+  for (const Probe& p : probes_) out.put(std::array<double, 2>{p.lambda[0], p.lambda[1]});
+}
+
+void Probes::load(BinaryReader& in) {
+  for (Probe& p : probes_) {
+    const auto lambda = in.get<std::array<double, 2>>();
+    p.lambda[0] = lambda[0];
+    p.lambda[1] = lambda[1];
+  }
+}
+
 }  // namespace otm

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "io/binary_stream.hpp"
 #include "scene/geometry.hpp"
 #include "scene/scene.hpp"
 #include "solver/model.hpp"
@@ -57,6 +58,10 @@ class Probes {
   // (nearest: the point or node and its position; interpolate: the initial and the last
   // position, the nodes and points of the last row and their weights).
   nlohmann::ordered_json summary(const Model& m) const;
+
+  // The interpolating probes' LME multipliers (the next row's warm start), for checkpoints.
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
 
  private:
   struct Probe {

@@ -9,6 +9,7 @@
 
 #include "physics/mixture.hpp"
 #include "physics_util.hpp"
+#include "solver/check_report.hpp"
 
 using namespace otm;
 

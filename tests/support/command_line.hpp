@@ -16,11 +16,9 @@ struct Outcome {
   std::string output;
 };
 
-// `arguments` are passed through the shell; the run is stopped after `timeout_seconds`.
-inline Outcome run_otmsoil(const std::string& arguments, int timeout_seconds = 300) {
-  const std::string command = "timeout " + std::to_string(timeout_seconds) + " " +
-                              std::string(OTMSOIL_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+// Runs a shell script and collects its exit code and its standard output.
+inline Outcome run_shell(const std::string& script) {
+  FILE* pipe = popen(script.c_str(), "r");
   std::string output;
   char buffer[4096];
   std::size_t read = 0;
@@ -28,6 +26,12 @@ inline Outcome run_otmsoil(const std::string& arguments, int timeout_seconds = 3
     output.append(buffer, read);
   const int status = pipe ? pclose(pipe) : -1;
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// `arguments` are passed through the shell; the run is stopped after `timeout_seconds`.
+inline Outcome run_otmsoil(const std::string& arguments, int timeout_seconds = 300) {
+  return run_shell("timeout " + std::to_string(timeout_seconds) + " " +
+                   std::string(OTMSOIL_BINARY) + " " + arguments + " 2>&1");
 }
 
 inline std::string read_text_file(const std::string& path) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "physics/dynamic_regime.hpp"
+#include "solver/check_report.hpp"
 #include "solver/drainage_path.hpp"
 #include "solver/run.hpp"
 

@@ -664,6 +664,35 @@ TEST(SceneErrors, EveryAndIntervalBothGiven) {
   expect_error_at(j, "output.interval", "conflicts with output.every");
 }
 
+TEST(SceneErrors, CheckpointCadence) {
+  json both = base();
+  both["output"]["checkpoint_every"] = 100;
+  both["output"]["checkpoint_interval"] = 0.1;
+  expect_error_at(both, "output.checkpoint_interval", "conflicts with output.checkpoint_every");
+  json negative = base();
+  negative["output"]["checkpoint_interval"] = -1.0;
+  expect_error_at(negative, "output.checkpoint_interval", "-1");
+  json zero_steps = base();
+  zero_steps["output"]["checkpoint_every"] = 0;
+  expect_error_at(zero_steps, "output.checkpoint_every", "0");
+  json too_many = base();
+  too_many["output"]["checkpoint_interval"] = 1e-12;
+  expect_error_at(too_many, "output.checkpoint_interval", "checkpoints over time.end");
+}
+
+// The resolved scene a checkpoint holds reads back as the same scene, and the files it reads
+// are listed.
+TEST(SceneParse, ResolvedJsonReadsBackTheSameScene) {
+  json j = base();
+  const otm::Scene first =
+      otm::parse_scene(j.dump(), "scene.json", {"time.end=0.7", "lme.gamma=2.5"});
+  const otm::Scene again = otm::parse_scene(first.resolved_json, "scene.json");
+  EXPECT_EQ(again.time.end, 0.7);
+  EXPECT_EQ(again.lme.gamma, 2.5);
+  EXPECT_EQ(again.resolved_json, first.resolved_json);
+  EXPECT_TRUE(first.input_files.empty());
+}
+
 TEST(SceneParse, LargeStrainScenesAndPermeabilityLaws) {
   const Scene seed =
       otm::load_scene(std::string(OTMSOIL_SOURCE_DIR) + "/input/large_strain_consolidation.json");

@@ -1,0 +1,78 @@
+#include "solver/summary.hpp"
+
+#include <omp.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/peak_memory.hpp"
+#include "io/atomic_file.hpp"
+
+namespace otm {
+
+void write_summary(const std::string& dir, const RunRecord& r) {
+  const Model& m = r.model;
+  const TimeStepController& dt = r.time_step;
+  const EnergyBalance& e = r.energy;
+  nlohmann::ordered_json summary;
+  summary["status"] = r.result.status;
+  summary["message"] = r.result.message;
+  summary["scene"] = r.scene.file;
+  summary["steps"] = m.state.step;
+  summary["time"] = m.state.time;
+  summary["dt"] = dt.dt();
+  summary["dt_first"] = dt.first_dt();
+  summary["dt_critical"] = dt.critical().last();
+  summary["dt_critical_estimates"] = dt.critical().estimates();
+  summary["dt_smallest_fraction"] = dt.smallest_fraction();
+  if (const auto& low = dt.low_dt()) {
+    summary["low_dt"] = {{"step", low->step},   {"time", low->time}, {"dt", low->dt},
+                         {"point", low->point}, {"x", low->x},       {"y", low->y}};
+  } else {
+    summary["low_dt"] = nullptr;
+  }
+  summary["points"] = m.state.points.count;
+  summary["nodes"] = m.state.nodes.count;
+  summary["threads"] = omp_get_max_threads();
+  summary["wall_seconds"] = r.wall_seconds;
+  summary["peak_memory_bytes"] = peak_resident_bytes();
+  const RunCounters& c = r.counters;
+  summary["loop_seconds"] = c.loop_seconds;
+  const double point_steps = static_cast<double>(c.point_steps);
+  summary["point_steps_per_second"] = c.loop_seconds > 0 ? point_steps / c.loop_seconds : 0.0;
+  summary["ns_per_point_step"] = c.point_steps > 0 ? 1e9 * c.loop_seconds / point_steps : 0.0;
+  nlohmann::ordered_json phases;
+  for (int k = 0; k < kPhaseCount; ++k) phases[kPhaseNames[k]] = c.phase_seconds[k];
+  summary["phase_seconds"] = phases;
+  summary["neighbour_rebuilds"] = m.state.search.rebuilds();
+  summary["lme_extended_point_steps"] = m.state.lme_extended_point_steps;
+  summary["lme_first_extended_step"] = m.state.lme_first_extended_step;
+  summary["energy"] = {{"kinetic", e.kinetic},
+                       {"stored", e.stored},
+                       {"drag_dissipation", e.drag_dissipation},
+                       {"plastic_dissipation", e.plastic_dissipation},
+                       {"damping_dissipation", e.damping_dissipation},
+                       {"external_work", e.external_work},
+                       {"initial_pore_pressure_work", e.initial_pore_pressure_work},
+                       {"absorbed", e.absorbed},
+                       {"initial", e.initial},
+                       {"residual", e.residual()},
+                       {"budget", e.input},
+                       {"level", e.level()},
+                       {"balance_error", e.relative_error()},
+                       {"balance_error_level", e.level_error()}};
+  if (const auto& g = r.geostatic) {
+    summary["initial_state"] = {{"type", "geostatic"},
+                                {"water_table", g->water_table},
+                                {"K0", g->K0},
+                                {"converged", g->converged},
+                                {"settling_steps", g->settling_steps},
+                                {"settling_time", g->settling_time},
+                                {"min_time", g->min_time},
+                                {"max_velocity", g->max_velocity},
+                                {"dt", g->dt}};
+  }
+  summary["probes"] = r.probes.summary(m);
+  write_atomically(dir + "/summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace otm
