@@ -24,4 +24,21 @@ double hydraulic_conductivity(const PermeabilityLaw& law, double k0, double poro
   return k0;
 }
 
+double hydraulic_conductivity_derivative(const PermeabilityLaw& law, double k0, double porosity0,
+                                         double J) {
+  switch (law.type) {
+    case PermeabilityLaw::Type::constant:
+      return 0.0;
+    case PermeabilityLaw::Type::power_of_J:
+      return law.exponent * k0 * std::pow(J, law.exponent - 1.0);
+    case PermeabilityLaw::Type::kozeny_carman: {
+      if (porosity_from_J(porosity0, J) <= 0.0) return 0.0;
+      // k = k0 r^3 / J with r = (J - 1 + n0) / n0: dk/dJ = k (3 / (J - 1 + n0) - 1 / J).
+      const double k = hydraulic_conductivity(law, k0, porosity0, J);
+      return k * (3.0 / (J - 1.0 + porosity0) - 1.0 / J);
+    }
+  }
+  return 0.0;
+}
+
 }  // namespace otm

@@ -10,5 +10,8 @@ namespace otm {
 
 // Hydraulic conductivity [m/s] at volume ratio J of a point with initial porosity n0.
 double hydraulic_conductivity(const PermeabilityLaw& law, double k0, double porosity0, double J);
+// Its derivative dk/dJ [m/s] (the implicit scheme's tangent).
+double hydraulic_conductivity_derivative(const PermeabilityLaw& law, double k0, double porosity0,
+                                         double J);
 
 }  // namespace otm

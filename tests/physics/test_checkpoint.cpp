@@ -243,7 +243,8 @@ TEST(Resume, RefusesAChangedInputFile) {
 
 // The command line: SIGINT ends a run with exit 130 after the current step, a checkpoint and a
 // summary with status "interrupted"; `otmsoil resume` finishes it with the probes of an
-// uninterrupted run. SIGTERM gives 143.
+// uninterrupted run. SIGTERM gives 143. A SIGKILL leaves readable collections, no summary and a
+// checkpoint to resume from.
 TEST(Resume, SignalsFromTheCommandLine) {
   const fs::path root = test::scratch_directory();
   const std::string scene = test::source_path("input/terzaghi.json");
@@ -268,7 +269,38 @@ TEST(Resume, SignalsFromTheCommandLine) {
   const test::Outcome resumed =
       test::run_otmsoil("resume " + (root / "INT").string() + " --threads 2");
   EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
-  EXPECT_EQ(bytes_of(root / "full" / "probes.csv"), bytes_of(root / "INT" / "probes.csv"));
+  EXPECT_TRUE(bytes_of(root / "full" / "probes.csv") == bytes_of(root / "INT" / "probes.csv"));
+
+  // SIGKILL in the middle of a run with periodic checkpoints (and frames): the collections are
+  // complete files that list only frames on disk, summary.json is absent (the run never ended)
+  // and the last complete checkpoint resumes to the uninterrupted result.
+  const fs::path killed = root / "KILL";
+  const std::string kill_script =
+      std::string(OTMSOIL_BINARY) + " run " + scene + " --out " + killed.string() +
+      " --threads 1 --set time.end=0.5 --set output.interval=0.02"
+      " --set output.checkpoint_every=97 2>/dev/null & pid=$!; while [ ! -s " +
+      (killed / kCheckpointFile).string() +
+      " ]; do sleep 0.02; done; sleep 0.37; kill -KILL $pid;" + " wait $pid; echo \"exit=$?\"";
+  EXPECT_NE(test::run_shell(kill_script).output.find("exit=137"), std::string::npos);
+  EXPECT_FALSE(fs::exists(killed / "summary.json"));
+  for (const char* collection : {"points.pvd", "nodes.pvd"}) {
+    const std::string pvd = bytes_of(killed / collection);
+    EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos) << collection << " is incomplete";
+    for (std::size_t at = pvd.find("file=\""); at != std::string::npos;
+         at = pvd.find("file=\"", at + 1)) {
+      const std::size_t begin = at + 6, end = pvd.find('"', begin);
+      EXPECT_TRUE(fs::exists(killed / pvd.substr(begin, end - begin)))
+          << collection << " lists a missing frame " << pvd.substr(begin, end - begin);
+    }
+  }
+  const test::Outcome after_kill = test::run_otmsoil("resume " + killed.string());
+  EXPECT_EQ(after_kill.exit_code, 0) << after_kill.output;
+  const test::Outcome reference =
+      test::run_otmsoil("run " + scene + " --out " + (root / "KILL_reference").string() +
+                        " --threads 1 --set time.end=0.5 --set output.interval=0.02");
+  ASSERT_EQ(reference.exit_code, 0);
+  EXPECT_TRUE(bytes_of(root / "KILL_reference" / "probes.csv") == bytes_of(killed / "probes.csv"));
+  EXPECT_EQ(comparable_summary(root / "KILL_reference"), comparable_summary(killed));
   const test::Outcome missing = test::run_otmsoil("resume " + (root / "nothing_here").string());
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   fs::remove_all(root);

@@ -1,0 +1,331 @@
+#include "implicit/frozen_step.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "physics/materials/stress_derivative.hpp"
+#include "physics/mixture.hpp"
+#include "physics/permeability.hpp"
+
+namespace otm {
+
+namespace {
+
+using Vec2 = std::array<double, 2>;
+
+// Newmark's accelerations and velocities at t_{n+1} of one dof, and their derivatives.
+struct Kinematics {
+  double a_of_increment;  // da / d(increment) = 1 / (beta dt^2)
+  double v_of_increment;  // dv / d(increment) = gamma / (beta dt)
+};
+
+Kinematics kinematics(const FrozenStep& s) {
+  const double b = s.newmark.beta, dt = s.dt;
+  return {1.0 / (b * dt * dt), s.newmark.gamma / (b * dt)};
+}
+
+double acceleration(const FrozenStep& s, double increment, double v, double a) {
+  const double b = s.newmark.beta, dt = s.dt;
+  return (increment - dt * v - dt * dt * (0.5 - b) * a) / (b * dt * dt);
+}
+
+double velocity(const FrozenStep& s, double a_next, double v, double a) {
+  return v + s.dt * ((1.0 - s.newmark.gamma) * a + s.newmark.gamma * a_next);
+}
+
+// The nodal accelerations (u, w) and the relative water velocity at t_{n+1}.
+struct NodeMotion {
+  std::vector<Vec2> au, aw, wdot;
+};
+
+NodeMotion node_motion(const FrozenStep& s, const Eigen::VectorXd& x, int per_node) {
+  const Nodes& n = s.start.nodes;
+  NodeMotion m;
+  m.au.resize(n.count);
+  m.aw.assign(n.count, {0.0, 0.0});
+  m.wdot.assign(n.count, {0.0, 0.0});
+  for (std::size_t a = 0; a < n.count; ++a) {
+    const Eigen::Index i = static_cast<Eigen::Index>(per_node * a);
+    m.au[a] = {acceleration(s, x[i], n.vx[a], n.ax[a]),
+               acceleration(s, x[i + 1], n.vy[a], n.ay[a])};
+    if (per_node == 4) {
+      m.aw[a] = {acceleration(s, x[i + 2], n.wvx[a], n.wax[a]),
+                 acceleration(s, x[i + 3], n.wvy[a], n.way[a])};
+      m.wdot[a] = {velocity(s, m.aw[a][0], n.wvx[a], n.wax[a]),
+                   velocity(s, m.aw[a][1], n.wvy[a], n.way[a])};
+    }
+  }
+  return m;
+}
+
+// A material point at the iterate.
+struct PointIterate {
+  Tensor2 dF, dF_inv;
+  double J_d = 1.0, V = 0.0, V_n = 0.0, V0 = 0.0;
+  double n = 0.0, Q = 0.0, dQ_dn = 0.0, p = 0.0, log_change = 0.0;  // log_change: ln J_d + div dw
+  double k = 0.0, dk_dJd = 0.0;
+  double mass = 0.0, mass_w = 0.0, mass_n = 0.0, drag = 0.0;
+  SymTensor b, tau;
+  std::vector<Vec2> h;  // dF^-T g of each entry
+};
+
+PointIterate evaluate(const FrozenStep& s, std::size_t p, const Eigen::VectorXd& x, int per_node) {
+  const ShapeTable& t = s.start.shape;
+  const Points& pt = s.start.points;
+  const Settings& set = s.settings;
+  PointIterate r;
+  double gxx = 0.0, gxy = 0.0, gyx = 0.0, gyy = 0.0, div_w = 0.0;
+  for (int e = t.offset[p]; e < t.offset[p + 1]; ++e) {
+    const Eigen::Index i = static_cast<Eigen::Index>(per_node * t.node[e]);
+    gxx += x[i] * t.dNdx[e];
+    gxy += x[i] * t.dNdy[e];
+    gyx += x[i + 1] * t.dNdx[e];
+    gyy += x[i + 1] * t.dNdy[e];
+    if (per_node == 4) div_w += x[i + 2] * t.dNdx[e] + x[i + 3] * t.dNdy[e];
+  }
+  r.dF = {1.0 + gxx, gxy, gyx, 1.0 + gyy};
+  r.J_d = r.dF.det();
+  const double inv = 1.0 / r.J_d;
+  r.dF_inv = {r.dF.yy * inv, -r.dF.xy * inv, -r.dF.yx * inv, r.dF.xx * inv};
+  for (int e = t.offset[p]; e < t.offset[p + 1]; ++e) {
+    r.h.push_back({r.dF_inv.xx * t.dNdx[e] + r.dF_inv.yx * t.dNdy[e],
+                   r.dF_inv.xy * t.dNdx[e] + r.dF_inv.yy * t.dNdy[e]});
+  }
+  r.V_n = pt.volume[p];
+  r.V0 = pt.volume0[p];
+  r.V = r.J_d * r.V_n;
+  const double J = r.J_d * pt.J[p];
+  r.n = porosity_from_J(pt.porosity0[p], J);
+  if (is_state_based(set.material)) {
+    r.b = push_forward_elastic_b(r.dF, {pt.be_xx[p], pt.be_yy[p], pt.be_zz[p], pt.be_xy[p]});
+    r.tau = std::get<Hencky>(set.material).stress_of(r.b);
+  } else {
+    const Tensor2 Fn{pt.Fxx[p], pt.Fxy[p], pt.Fyx[p], pt.Fyy[p]};
+    const Tensor2& f = r.dF;
+    const Tensor2 F{f.xx * Fn.xx + f.xy * Fn.yx, f.xx * Fn.xy + f.xy * Fn.yy,
+                    f.yx * Fn.xx + f.yy * Fn.yx, f.yx * Fn.xy + f.yy * Fn.yy};
+    r.b = left_cauchy_green(F);
+    r.tau = kirchhoff_stress(set.material, F);
+  }
+  if (set.dry) {
+    r.mass = (1.0 - r.n) * set.solid_density * r.V;
+    return r;
+  }
+  r.Q = storage_modulus(r.n, set.water_bulk_modulus, set.grain_bulk_modulus);
+  r.dQ_dn = -r.Q * r.Q * (1.0 / set.water_bulk_modulus - 1.0 / set.grain_bulk_modulus);
+  r.log_change = std::log(r.J_d) + div_w;
+  r.p = pt.pore_pressure[p] - r.Q * r.log_change;
+  r.k = hydraulic_conductivity(set.permeability_law, set.permeability0, pt.porosity0[p], J);
+  r.dk_dJd = pt.J[p] * hydraulic_conductivity_derivative(set.permeability_law, set.permeability0,
+                                                         pt.porosity0[p], J);
+  const double rho_w = set.water_density;
+  r.mass = mixture_density(r.n, rho_w, set.solid_density) * r.V;
+  r.mass_w = rho_w * r.V;
+  r.mass_n = rho_w * r.V / r.n;
+  r.drag = drag_coefficient(rho_w, r.k) * r.V;
+  return r;
+}
+
+Vec2 effective_gravity(const FrozenStep& s) {
+  const double t = s.start.time + s.dt;
+  return {s.boundaries.gravity[0] - base_acceleration_at(s.boundaries, t), s.boundaries.gravity[1]};
+}
+
+Vec2 node_position(const FrozenStep& s, const Eigen::VectorXd& x, int per_node, int a) {
+  const Eigen::Index i = static_cast<Eigen::Index>(per_node * a);
+  return {s.start.nodes.x[a] + x[i], s.start.nodes.y[a] + x[i + 1]};
+}
+
+}  // namespace
+
+int dofs_per_node(const Settings& settings) {
+  return settings.dry ? 2 : 4;
+}
+
+void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::VectorXd& R) {
+  const int per = dofs_per_node(s.settings);
+  const bool wet = per == 4;
+  const ShapeTable& t = s.start.shape;
+  R.setZero(x.size());
+  const NodeMotion motion = node_motion(s, x, per);
+  const Vec2 g = effective_gravity(s);
+  for (std::size_t p = 0; p < s.start.points.count; ++p) {
+    const PointIterate r = evaluate(s, p, x, per);
+    for (int e = t.offset[p], k = 0; e < t.offset[p + 1]; ++e, ++k) {
+      const int a = t.node[e];
+      const double N = t.N[e];
+      const Vec2& h = r.h[k];
+      const Eigen::Index i = static_cast<Eigen::Index>(per * a);
+      for (int d = 0; d < 2; ++d) {
+        const double inertia_u = r.mass * (motion.au[a][d] - g[d]) + r.mass_w * motion.aw[a][d];
+        R[i + d] += N * inertia_u;
+      }
+      R[i] += r.V0 * (r.tau.xx * h[0] + r.tau.xy * h[1]) - r.V * r.p * h[0];
+      R[i + 1] += r.V0 * (r.tau.xy * h[0] + r.tau.yy * h[1]) - r.V * r.p * h[1];
+      if (!wet) continue;
+      for (int d = 0; d < 2; ++d) {
+        R[i + 2 + d] += N * (r.mass_w * (motion.au[a][d] - g[d]) + r.mass_n * motion.aw[a][d] +
+                             r.drag * motion.wdot[a][d]) -
+                        r.V * r.p * h[d];
+      }
+    }
+  }
+  const double t_next = s.start.time + s.dt;
+  for (const TractionLoad& load : s.boundaries.loads) {
+    const double scale = load.time_function(t_next);
+    for (const auto& [a, b] : load.segments) {
+      const Vec2 xa = node_position(s, x, per, a), xb = node_position(s, x, per, b);
+      const double length = std::hypot(xb[0] - xa[0], xb[1] - xa[1]);
+      for (const int node : {a, b}) {
+        for (int d = 0; d < 2; ++d)
+          R[static_cast<Eigen::Index>(per * node + d)] -= 0.5 * length * load.traction[d] * scale;
+      }
+    }
+  }
+  if (!wet) return;
+  for (const PorePressureBoundary& bc : s.boundaries.pore_pressure_boundaries) {
+    for (const auto& [a, b] : bc.segments) {
+      const Vec2 xa = node_position(s, x, per, a), xb = node_position(s, x, per, b);
+      for (const int node : {a, b}) {
+        const Eigen::Index i = static_cast<Eigen::Index>(per * node);
+        R[i + 2] += 0.5 * bc.pore_pressure * (xb[1] - xa[1]);
+        R[i + 3] -= 0.5 * bc.pore_pressure * (xb[0] - xa[0]);
+      }
+    }
+  }
+}
+
+void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
+                    std::vector<Eigen::Triplet<double>>& K) {
+  K.clear();
+  const int per = dofs_per_node(s.settings);
+  const bool wet = per == 4;
+  const ShapeTable& t = s.start.shape;
+  const NodeMotion motion = node_motion(s, x, per);
+  const Kinematics kin = kinematics(s);
+  const Vec2 g = effective_gravity(s);
+  const double rho_w = s.settings.water_density;
+  auto add = [&](int row_node, int row_dof, int col_node, int col_dof, double value) {
+    K.emplace_back(static_cast<Eigen::Index>(per * row_node + row_dof),
+                   static_cast<Eigen::Index>(per * col_node + col_dof), value);
+  };
+  for (std::size_t p = 0; p < s.start.points.count; ++p) {
+    const PointIterate r = evaluate(s, p, x, per);
+    const int first = t.offset[p], count = t.offset[p + 1] - first;
+    // d(point quantity) / d J_d, times dJ_d/d(du_b,k) = J_d h_b,k below.
+    double dmass = 0.0, dmass_w = 0.0, dmass_n = 0.0, ddrag = 0.0, dp_dJd = 0.0;
+    if (wet) {
+      dmass = rho_w * r.V_n;  // (1 - n) V is constant: only the water's volume changes
+      dmass_w = rho_w * r.V_n;
+      dmass_n = rho_w * r.V_n * (2.0 * r.n - 1.0) / (r.n * r.n);
+      ddrag = rho_w * kStandardGravity * (r.V_n / r.k - r.V * r.dk_dJd / (r.k * r.k));
+      const double dn_dJd = (1.0 - r.n) / r.J_d;
+      dp_dJd = -r.dQ_dn * dn_dJd * r.log_change - r.Q / r.J_d;
+    }
+    // Inertia and drag of the point's own nodes (the Newmark diagonal).
+    for (int i = 0; i < count; ++i) {
+      const int a = t.node[first + i];
+      const double N = t.N[first + i];
+      for (int d = 0; d < 2; ++d) {
+        add(a, d, a, d, N * r.mass * kin.a_of_increment);
+        if (!wet) continue;
+        add(a, d, a, 2 + d, N * r.mass_w * kin.a_of_increment);
+        add(a, 2 + d, a, d, N * r.mass_w * kin.a_of_increment);
+        add(a, 2 + d, a, 2 + d, N * (r.mass_n * kin.a_of_increment + r.drag * kin.v_of_increment));
+      }
+    }
+    for (int j = 0; j < count; ++j) {
+      const int node_b = t.node[first + j];
+      const Vec2& hb = r.h[j];
+      const double gbx = t.dNdx[first + j], gby = t.dNdy[first + j];
+      for (int k = 0; k < 2; ++k) {
+        // Column du_b,k: l = e_k (x) h_b, db = l b + b l^T, dJ_d = J_d h_b,k, dh_a = -h_a,k h_b.
+        const double bh0 = r.b.xx * hb[0] + r.b.xy * hb[1], bh1 = r.b.xy * hb[0] + r.b.yy * hb[1];
+        const SymTensor db =
+            k == 0 ? SymTensor{2.0 * bh0, 0.0, 0.0, bh1} : SymTensor{0.0, 2.0 * bh1, 0.0, bh0};
+        const SymTensor dtau = kirchhoff_stress_derivative(s.settings.material, r.b, db);
+        const double th0 = r.tau.xx * hb[0] + r.tau.xy * hb[1];
+        const double th1 = r.tau.xy * hb[0] + r.tau.yy * hb[1];
+        const double dJd = r.J_d * hb[k];
+        const double dV = r.V * hb[k];
+        const double dp = dp_dJd * dJd;
+        for (int i = 0; i < count; ++i) {
+          const int a = t.node[first + i];
+          const Vec2& ha = r.h[i];
+          const double N = t.N[first + i];
+          const double hak = ha[k];
+          // Skeleton: V0 (dtau h_a - h_a,k tau h_b).
+          double fu[2] = {r.V0 * (dtau.xx * ha[0] + dtau.xy * ha[1] - hak * th0),
+                          r.V0 * (dtau.xy * ha[0] + dtau.yy * ha[1] - hak * th1)};
+          double fw[2] = {0.0, 0.0};
+          if (wet) {
+            // Pressure: -d(V p h_a) = -[(dV p + V dp) h_a - V p h_a,k h_b].
+            const double scalar = dV * r.p + r.V * dp;
+            for (int d = 0; d < 2; ++d) {
+              const double dpressure = scalar * ha[d] - r.V * r.p * hak * hb[d];
+              fu[d] -= dpressure;
+              fw[d] -= dpressure;
+              // Masses and drag through V, n and k.
+              fu[d] += N * (dmass * (motion.au[a][d] - g[d]) + dmass_w * motion.aw[a][d]) * dJd;
+              fw[d] += N *
+                       (dmass_w * (motion.au[a][d] - g[d]) + dmass_n * motion.aw[a][d] +
+                        ddrag * motion.wdot[a][d]) *
+                       dJd;
+            }
+          }
+          add(a, 0, node_b, k, fu[0]);
+          add(a, 1, node_b, k, fu[1]);
+          if (wet) {
+            add(a, 2, node_b, k, fw[0]);
+            add(a, 3, node_b, k, fw[1]);
+          }
+        }
+        if (!wet) continue;
+        // Column dw_b,k: d(div dw) = g_b,k, dp = -Q g_b,k: -d(V p h_a) = V Q g_b,k h_a.
+        const double gbk = k == 0 ? gbx : gby;
+        for (int i = 0; i < count; ++i) {
+          const int a = t.node[first + i];
+          const Vec2& ha = r.h[i];
+          for (int d = 0; d < 2; ++d) {
+            const double value = r.V * r.Q * gbk * ha[d];
+            add(a, d, node_b, 2 + k, value);
+            add(a, 2 + d, node_b, 2 + k, value);
+          }
+        }
+      }
+    }
+  }
+  const double t_next = s.start.time + s.dt;
+  for (const TractionLoad& load : s.boundaries.loads) {
+    const double scale = load.time_function(t_next);
+    for (const auto& [a, b] : load.segments) {
+      const Vec2 xa = node_position(s, x, per, a), xb = node_position(s, x, per, b);
+      const double dx = xb[0] - xa[0], dy = xb[1] - xa[1];
+      const double length = std::hypot(dx, dy);
+      const double ux = dx / length, uy = dy / length;  // dL/dx_b = -dL/dx_a
+      for (const int node : {a, b}) {
+        for (int d = 0; d < 2; ++d) {
+          const double f = -0.5 * load.traction[d] * scale;
+          add(node, d, b, 0, f * ux);
+          add(node, d, b, 1, f * uy);
+          add(node, d, a, 0, -f * ux);
+          add(node, d, a, 1, -f * uy);
+        }
+      }
+    }
+  }
+  if (!wet) return;
+  for (const PorePressureBoundary& bc : s.boundaries.pore_pressure_boundaries) {
+    for (const auto& [a, b] : bc.segments) {
+      const double half = 0.5 * bc.pore_pressure;
+      for (const int node : {a, b}) {
+        add(node, 2, b, 1, half);
+        add(node, 2, a, 1, -half);
+        add(node, 3, b, 0, -half);
+        add(node, 3, a, 0, half);
+      }
+    }
+  }
+}
+
+}  // namespace otm

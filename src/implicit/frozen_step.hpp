@@ -1,0 +1,64 @@
+// The residual of the seed's implicit scheme (slides "Implicit scheme", "Weak forms after time
+// integration scheme") for one step with the shape functions frozen (issue "implicit scheme",
+// item 2), and its consistent tangent (item 3, the elastic models).
+//
+// Unknowns: the increments x = (du_x, du_y, dw_x, dw_y) of every node over the step (du only in
+// a dry scene), dof 4a + d (2a + d). Newmark with gamma, beta gives the accelerations and
+// velocities at t_{n+1}: a = (du - dt v_n - dt^2 (1/2 - beta) a_n) / (beta dt^2),
+// v = v_n + dt ((1 - gamma) a_n + gamma a), the same for w.
+//
+// The neighbour sets, N and g = grad N of the step start are kept. At the iterate each point has
+// dF = I + sum du_a (x) g_a, J_d = det dF, the pushed-forward gradients h_a = dF^-T g_a, the
+// volume V = J_d V_n, J = J_d J_n, the porosity n = 1 - (1 - n0)/J, p = p_n - Q(n) (ln J_d +
+// sum dw_a . g_a) (the explicit loop's increments: reference §6.4), k(J) of the permeability law,
+// and tau from the material (b = dF b^e_n dF^T, or F = dF F_n). The lumped masses of §6.4 at
+// the iterate, m = sum N rho V, m_w = sum N rho_w V, m_n = sum N rho_w V / n, c = sum N
+// rho_w g V / k, and with g_e the gravity minus the base acceleration at t_{n+1}:
+//   R_u,a = m (a_u - g_e) + m_w a_w + sum_p (V_0 tau - V p I) h_a - tractions_a
+//   R_w,a = m_w (a_u - g_e) + m_n a_w + c wdot - sum_p V p h_a + (boundary pore pressure)_a
+// The tractions act on the segments' current lengths, the boundary pore pressures on their
+// current normals, as in the explicit loop. Rows of prescribed dofs are kept (their values are
+// the reactions). Not yet in the residual: dashpots (absorbing boundaries), tied pairs,
+// consistent integration and nodal pressure smoothing; Drucker-Prager has no tangent yet.
+//
+// The tangent dR/dx holds the material tangent, the geometric stress terms, the Q coupling, the
+// pressure's porosity derivative dQ/dn, the masses' and the drag's dependence on V, n and k(J),
+// gravity through the masses and the boundary terms' dependence on the node positions. It is
+// checked against central differences of R in tests/unit/test_implicit_tangent.cpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <vector>
+
+#include "physics/loads.hpp"
+#include "solver/settings.hpp"
+#include "solver/state.hpp"
+
+namespace otm {
+
+struct NewmarkParameters {
+  double gamma = 0.5, beta = 0.25;
+};
+
+// One step from the state at its start to t_next = state.time + dt.
+struct FrozenStep {
+  const State& start;
+  const Settings& settings;
+  const Boundaries& boundaries;
+  double dt;
+  NewmarkParameters newmark;
+};
+
+// 4 (u and w), or 2 in a dry scene.
+int dofs_per_node(const Settings& settings);
+
+// R at the increments x (sized dofs_per_node * nodes).
+void frozen_residual(const FrozenStep& step, const Eigen::VectorXd& x, Eigen::VectorXd& R);
+
+// dR/dx at x, as triplets in a fixed order (point by point, then the boundary segments); the
+// duplicates sum in setFromTriplets.
+void frozen_tangent(const FrozenStep& step, const Eigen::VectorXd& x,
+                    std::vector<Eigen::Triplet<double>>& K);
+
+}  // namespace otm

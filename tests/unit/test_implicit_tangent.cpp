@@ -1,0 +1,162 @@
+// The consistent tangent of the implicit scheme's frozen step (implicit/frozen_step.hpp)
+// against central differences of its residual, to 1e-6 of the largest entry, at a deformed
+// state: the step start compressed and sheared (F_n, or b^e_n with b_zz != 1 for the
+// state-based model), a pore pressure of 150 kPa, moving and accelerating nodes, gravity, a
+// base acceleration, a traction and a boundary pore pressure on the top (large, so that their
+// terms count); the iterate's
+// increments of 1-3% of h shear and stretch and vary from node to node, in u and in w. For
+// every elastic model, dry and saturated, and each permeability law; the log strain's
+// derivative alone too.
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCore>
+#include <cmath>
+#include <cstdio>
+
+#include "../support/block_scene.hpp"
+#include "implicit/frozen_step.hpp"
+#include "physics/materials/stress_derivative.hpp"
+#include "solver/explicit_step.hpp"
+#include "solver/model.hpp"
+
+namespace otm {
+namespace {
+
+Model deformed_block(SoilSpec::Model model, bool dry, PermeabilityLaw::Type law) {
+  Scene s = test::saturated_block(0.4, 0.3, 0.1);
+  s.soil.model = model;
+  s.has_water = !dry;
+  s.water.permeability_law.type = law;
+  s.water.permeability_law.exponent = 3.0;
+  s.gravity = {0.0, -9.81};
+  BaseAccelerationSpec base;
+  base.amplitude = 0.7;
+  s.base_acceleration = base;
+  // Boundary values far above a soil's, so that their terms stand out against the stiffest
+  // entries (V Q grad N . grad N) by more than the tolerance.
+  s.loads.push_back({"top", {2e8, -8e8}, TimeFunction{}});
+  if (!dry) s.boundaries["top"].pore_pressure = 5e8;
+  Model m = build_model(s, discretise(s.geometry, s.file));
+  initialise(m);
+  Points& p = m.state.points;
+  const Tensor2 Fn{0.92, 0.18, -0.05, 0.81};  // compressed (J = 0.754) and sheared
+  for (std::size_t i = 0; i < p.count; ++i) {
+    p.Fxx[i] = Fn.xx, p.Fxy[i] = Fn.xy, p.Fyx[i] = Fn.yx, p.Fyy[i] = Fn.yy;
+    p.J[i] = Fn.det();
+    p.volume[i] = p.J[i] * p.volume0[i];
+    p.porosity[i] = 1.0 - (1.0 - p.porosity0[i]) / p.J[i];
+    const SymTensor b = left_cauchy_green(Fn);
+    p.be_xx[i] = b.xx, p.be_yy[i] = b.yy, p.be_xy[i] = b.xy, p.be_zz[i] = 0.97;
+    p.pore_pressure[i] = dry ? 0.0 : 1.5e5 + 1e4 * p.x[i];
+  }
+  Nodes& n = m.state.nodes;
+  for (std::size_t a = 0; a < n.count; ++a) {
+    n.vx[a] = 0.01 * n.y[a], n.vy[a] = -0.02 * n.x[a];
+    n.ax[a] = 0.3 * n.x[a], n.ay[a] = -0.1;
+    n.wvx[a] = dry ? 0.0 : 1e-3 * n.x[a], n.wvy[a] = dry ? 0.0 : -2e-3 * n.y[a];
+    n.wax[a] = dry ? 0.0 : 0.05, n.way[a] = dry ? 0.0 : -0.02 * n.x[a];
+  }
+  return m;
+}
+
+// Increments that vary from node to node (a deterministic pattern).
+Eigen::VectorXd iterate(const Nodes& n, double h, int per_node) {
+  Eigen::VectorXd x(per_node * static_cast<Eigen::Index>(n.count));
+  for (std::size_t a = 0; a < n.count; ++a) {
+    const Eigen::Index i = per_node * static_cast<Eigen::Index>(a);
+    x[i] = 0.03 * n.y[a] + 0.01 * h * std::sin(7.0 * n.x[a] + 3.0 * n.y[a]);
+    x[i + 1] = -0.02 * n.y[a] + 0.015 * n.x[a] + 0.01 * h * std::cos(5.0 * n.x[a] - 2.0 * n.y[a]);
+    if (per_node == 4) {
+      x[i + 2] = 0.004 * h * std::sin(3.0 * n.x[a] + 11.0 * n.y[a]);
+      x[i + 3] = -0.006 * h * std::cos(9.0 * n.x[a] - n.y[a]);
+    }
+  }
+  return x;
+}
+
+void expect_tangent_matches_differences(
+    SoilSpec::Model model, bool dry, PermeabilityLaw::Type law = PermeabilityLaw::Type::constant) {
+  const Model m = deformed_block(model, dry, law);
+  ASSERT_EQ(m.boundaries.loads.size(), 1u);
+  ASSERT_EQ(m.boundaries.pore_pressure_boundaries.size(), dry ? 0u : 1u);
+  const FrozenStep step{m.state, m.settings, m.boundaries, 2e-3, {0.6, 0.3025}};
+  const int per = dofs_per_node(m.settings);
+  const double h = m.settings.lme.spacing;
+  Eigen::VectorXd x = iterate(m.state.nodes, h, per);
+  std::vector<Eigen::Triplet<double>> triplets;
+  frozen_tangent(step, x, triplets);
+  const Eigen::Index size = x.size();
+  Eigen::SparseMatrix<double> K(size, size);
+  K.setFromTriplets(triplets.begin(), triplets.end());
+  const Eigen::MatrixXd dense(K);
+  const double scale = dense.cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 0.0);
+  double worst = 0.0;
+  Eigen::VectorXd plus, minus;
+  for (Eigen::Index j = 0; j < size; ++j) {
+    const double eps = 1e-6 * h;
+    const double keep = x[j];
+    x[j] = keep + eps;
+    frozen_residual(step, x, plus);
+    x[j] = keep - eps;
+    frozen_residual(step, x, minus);
+    x[j] = keep;
+    const Eigen::VectorXd column = (plus - minus) / (2.0 * eps);
+    worst = std::max(worst, (column - dense.col(j)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst / scale, 1e-6) << "largest entry " << scale;
+  std::printf("  tangent vs central differences: max |K - K_fd| / max |K| = %.2e\n", worst / scale);
+}
+
+}  // namespace
+
+TEST(ImplicitTangent, HenckyDry) {
+  expect_tangent_matches_differences(SoilSpec::Model::hencky, true);
+}
+
+TEST(ImplicitTangent, HenckySaturated) {
+  expect_tangent_matches_differences(SoilSpec::Model::hencky, false);
+}
+
+TEST(ImplicitTangent, HenckySaturatedPowerLawPermeability) {
+  expect_tangent_matches_differences(SoilSpec::Model::hencky, false,
+                                     PermeabilityLaw::Type::power_of_J);
+}
+
+TEST(ImplicitTangent, NeoHookeanCompactionSaturatedKozenyCarman) {
+  expect_tangent_matches_differences(SoilSpec::Model::neo_hookean_compaction, false,
+                                     PermeabilityLaw::Type::kozeny_carman);
+}
+
+TEST(ImplicitTangent, NeoHookeanCompactionDry) {
+  expect_tangent_matches_differences(SoilSpec::Model::neo_hookean_compaction, true);
+}
+
+TEST(ImplicitTangent, CauchyHenckySaturated) {
+  expect_tangent_matches_differences(SoilSpec::Model::hencky_cauchy, false);
+}
+
+TEST(ImplicitTangent, CauchyHenckyDry) {
+  expect_tangent_matches_differences(SoilSpec::Model::hencky_cauchy, true);
+}
+
+// d ln(b)[db] / 2 against central differences of ln(b) / 2, with distinct and with nearly equal
+// principal values (the divided difference's limit).
+TEST(ImplicitTangent, LogStrainDerivative) {
+  for (const SymTensor b : {SymTensor{1.3, 0.7, 1.0, 0.2}, SymTensor{1.1, 1.1 + 1e-9, 1.0, 0.0},
+                            SymTensor{0.6, 0.9, 1.0, -0.25}}) {
+    const SymTensor db{0.3, -0.2, 0.0, 0.45};
+    const double eps = 1e-6;
+    const SymTensor plus =
+        log_strain_of_b({b.xx + eps * db.xx, b.yy + eps * db.yy, b.zz, b.xy + eps * db.xy});
+    const SymTensor minus =
+        log_strain_of_b({b.xx - eps * db.xx, b.yy - eps * db.yy, b.zz, b.xy - eps * db.xy});
+    const SymTensor d = log_strain_derivative(b, db);
+    EXPECT_NEAR(d.xx, (plus.xx - minus.xx) / (2 * eps), 1e-8);
+    EXPECT_NEAR(d.yy, (plus.yy - minus.yy) / (2 * eps), 1e-8);
+    EXPECT_NEAR(d.xy, (plus.xy - minus.xy) / (2 * eps), 1e-8);
+    EXPECT_EQ(d.zz, 0.0);
+  }
+}
+
+}  // namespace otm
