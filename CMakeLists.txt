@@ -23,6 +23,10 @@ find_package(ZLIB REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
+# SuiteSparse UMFPACK (libsuitesparse-dev) for the implicit scheme's sparse solves, on Debian's
+# reference BLAS (libblas-dev: one thread, so results do not depend on the thread count).
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 
 set(OTMSOIL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(OTMSOIL_WERROR)
@@ -48,10 +52,10 @@ file(GLOB_RECURSE OTMSOIL_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER OTMSOIL_SOURCES EXCLUDE REGEX ".*/src/main\\.cpp$")
 add_library(otmsoil_core STATIC ${OTMSOIL_SOURCES})
 target_include_directories(otmsoil_core PUBLIC src)
-target_include_directories(otmsoil_core SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
+target_include_directories(otmsoil_core SYSTEM PUBLIC ${GMSH_INCLUDE_DIR} ${UMFPACK_INCLUDE_DIR})
 target_compile_options(otmsoil_core PRIVATE ${OTMSOIL_WARNINGS} ${OTMSOIL_OPT})
 target_link_libraries(otmsoil_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen nanoflann::nanoflann
-                      nlohmann_json::nlohmann_json ZLIB::ZLIB ${VTK_LIBRARIES} ${GMSH_LIBRARY})
+                      nlohmann_json::nlohmann_json ZLIB::ZLIB ${VTK_LIBRARIES} ${GMSH_LIBRARY} ${UMFPACK_LIBRARY})
 
 add_executable(otmsoil src/main.cpp)
 target_compile_options(otmsoil PRIVATE ${OTMSOIL_WARNINGS} ${OTMSOIL_OPT})

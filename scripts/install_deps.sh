@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libnanoflann-dev nlohmann-json3-dev
-  libvtk9-dev libgmsh-dev zlib1g-dev
+  libvtk9-dev libgmsh-dev zlib1g-dev libsuitesparse-dev libblas-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy python3-matplotlib python3-vtk9
 )

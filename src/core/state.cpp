@@ -9,6 +9,13 @@ void Nodes::resize(std::size_t n) {
   for (Array* a : arrays()) a->assign(n, 0.0);
 }
 
+DofArrays dof_arrays(Nodes& n) {
+  return {{&n.ux, &n.uy, &n.wx, &n.wy},
+          {&n.dux, &n.duy, &n.dwx, &n.dwy},
+          {&n.vx, &n.vy, &n.wvx, &n.wvy},
+          {&n.ax, &n.ay, &n.wax, &n.way}};
+}
+
 std::vector<const Array*> Nodes::arrays() const {
   std::vector<const Array*> all = {&x,
                                    &y,

@@ -48,6 +48,13 @@ struct Nodes {
   std::vector<Array*> arrays();
 };
 
+// The per-dof arrays of the nodes in dof order (u_x, u_y, w_x, w_y): displacement, increment
+// of the step, velocity and acceleration.
+struct DofArrays {
+  std::array<Array*, 4> disp, inc, vel, acc;
+};
+DofArrays dof_arrays(Nodes& n);
+
 struct Points {
   std::size_t count = 0;
   Array x, y;                // current position [m]

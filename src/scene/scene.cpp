@@ -47,6 +47,34 @@ std::string excerpt(const std::string& text) {
 namespace scene_reader {
 namespace {
 
+// What the implicit scheme does not model yet is refused, naming the key (README "Implicit
+// scheme").
+void check_implicit(const Scene& s, const Obj& root) {
+  const std::string why = " with solver.scheme = \"implicit\"";
+  const Loc solver = root.at("solver");
+  if (!s.time.dt)
+    (root.at("time") / "dt").fail("missing required key" + why + "; allowed a fixed step > 0");
+  if (s.soil.model == SoilSpec::Model::drucker_prager)
+    (root.at("soil") / "model")
+        .fail("\"drucker_prager\" has no implicit tangent yet" + why +
+              "; allowed hencky, neo_hookean_compaction, hencky_cauchy");
+  if (s.solver.pressure_smoothing == SolverSpec::PressureSmoothing::nodal)
+    (solver / "pressure_smoothing")
+        .fail("\"nodal\" has no implicit tangent yet" + why + "; allowed \"none\"");
+  if (s.solver.integration == SolverSpec::Integration::consistent)
+    (solver / "integration")
+        .fail("\"consistent\" has no implicit tangent yet" + why + "; allowed \"point\"");
+  if (s.solver.mass_damping > 0.0)
+    (solver / "mass_damping")
+        .fail(fmt(s.solver.mass_damping) + " is not modelled" + why + "; allowed 0");
+  if (!s.tied.empty())
+    root.at("tied").fail("tied boundaries are not modelled" + why + "; allowed none");
+  for (const auto& [name, bc] : s.boundaries)
+    if (bc.absorbing)
+      (root.at("boundaries") / name / "absorbing")
+          .fail("absorbing boundaries are not modelled" + why + "; allowed false");
+}
+
 Scene build_scene(const json& root, const std::string& file) {
   Obj o(root, Loc(file, "", ""),
         {"geometry", "soil", "water", "gravity", "base_acceleration", "initial", "initial_state",
@@ -89,6 +117,7 @@ Scene build_scene(const json& root, const std::string& file) {
   if (const json* v = o.find("solver")) s.solver = parse_solver(*v, o.at("solver"));
   s.output = parse_output(o.find("output"), o.at("output"), body, s.time.end);
   o.finish();
+  if (s.solver.scheme == SolverSpec::Scheme::implicit) check_implicit(s, o);
   check_derived(s);
   return s;
 }

@@ -153,6 +153,17 @@ struct SolverSpec {
   Integration integration = Integration::point;
   double energy_growth_limit = 10.0;  // stability guard factor, see README "Stability"
   double mass_damping = 0.0;          // alpha [1/s]: force -alpha M v (quasi-static phases)
+  // Time integration: explicit central differences (the default) or the seed's implicit
+  // Newmark with Newton (implicit/, README "Implicit scheme"; requires time.dt).
+  enum class Scheme { explicit_, implicit };
+  Scheme scheme = Scheme::explicit_;
+  double newmark_gamma = 0.5, newmark_beta = 0.25;
+  double newton_tolerance = 1e-8;             // on |R| relative to the step's first residual
+  double newton_increment_tolerance = 1e-10;  // on |correction| relative to |increments|
+  int newton_max_iterations = 25;
+  // A step whose Newton does not converge is retried with dt halved, down to this fraction of
+  // time.dt; below it the run stops (exit 3).
+  double dt_floor_fraction = 1.0 / 1024.0;
 };
 
 // Geostatic initial stage (reference §5, "Decision: the initial state").

@@ -12,21 +12,6 @@
 
 namespace otm {
 
-namespace {
-
-struct DofArrays {
-  std::array<Array*, 4> disp, inc, vel, acc;
-};
-
-DofArrays dof_arrays(Nodes& n) {
-  return {{&n.ux, &n.uy, &n.wx, &n.wy},
-          {&n.dux, &n.duy, &n.dwx, &n.dwy},
-          {&n.vx, &n.vy, &n.wvx, &n.wvy},
-          {&n.ax, &n.ay, &n.wax, &n.way}};
-}
-
-}  // namespace
-
 void predict(Nodes& nodes, const Boundaries& boundaries, double t, double dt, int dof_count) {
   const DofArrays a = dof_arrays(nodes);
   const long nn = static_cast<long>(nodes.count);

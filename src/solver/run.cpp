@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "core/format.hpp"
+#include "implicit/implicit_step.hpp"
 #include "io/atomic_file.hpp"
 #include "io/vtu_writer.hpp"
 #include "solver/checkpoint.hpp"
@@ -148,7 +149,16 @@ class TimeLoop {
         m_(prepare_model(scene, &mesh_)),
         probes_(scene, m_, mesh_),
         time_step_(scene.time, options.progress),
-        progress_(options.progress, scene.time.end) {
+        progress_(options.progress, scene.time.end),
+        implicit_(scene.solver.scheme == SolverSpec::Scheme::implicit) {
+    if (implicit_) {
+      implicit_settings_.newmark = {scene.solver.newmark_gamma, scene.solver.newmark_beta};
+      implicit_settings_.newton.residual_tolerance = scene.solver.newton_tolerance;
+      implicit_settings_.newton.increment_tolerance = scene.solver.newton_increment_tolerance;
+      implicit_settings_.newton.max_iterations = scene.solver.newton_max_iterations;
+      solver_ = make_umfpack_solver();
+      counters_.implicit_dt = *scene.time.dt;
+    }
     result_.output_dir = dir_;
     std::filesystem::create_directories(dir_);
     if (!resume) {
@@ -217,11 +227,16 @@ class TimeLoop {
     const double loop_start = omp_get_wtime();
     const double seconds_before = counters_.loop_seconds;
     while (s.time < scene_.time.end * (1.0 - 1e-12) && (max_steps < 0 || s.step < max_steps)) {
-      const double dt = time_step_.next(m_);
-      const bool finite = explicit_step(m_, dt, counters_.phase_seconds);
+      double dt = 0.0;
+      if (implicit_) {
+        dt = implicit_advance();
+      } else {
+        dt = time_step_.next(m_);
+        const bool finite = explicit_step(m_, dt, counters_.phase_seconds);
+        energy_.accumulate_work(m_);
+        if (!finite) unstable("non-finite accelerations");
+      }
       counters_.point_steps += static_cast<long>(s.points.count);
-      energy_.accumulate_work(m_);
-      if (!finite) unstable("non-finite accelerations");
       if (const auto alarm = detector_.check(m_.scratch.delta_ln_J)) {
         const std::size_t p = alarm->point;
         unstable(
@@ -231,7 +246,7 @@ class TimeLoop {
                    p, s.points.x[p], s.points.y[p], alarm->value, InstabilityDetector::kPersistence,
                    InstabilityDetector::kFactor, alarm->scale, InstabilityDetector::kFloor));
       }
-      if (s.step % kEnergyCheckEvery == 0) {
+      if (!implicit_ && s.step % kEnergyCheckEvery == 0) {
         energy_.update_levels(m_);
         const EnergyBalance& e = energy_.balance();
         if (!std::isfinite(e.kinetic) || !std::isfinite(e.stored)) unstable("non-finite energy");
@@ -298,6 +313,40 @@ class TimeLoop {
     throw Unstable(time_step_.unstable_message(m_.state, why));
   }
 
+  // One implicit step of time.dt (or what remains to time.end); a step whose Newton does not
+  // converge is retried with dt halved down to solver.dt_floor_fraction of time.dt, and the
+  // step after a halved one tries twice its dt again. Returns the dt taken.
+  double implicit_advance() {
+    const State& s = m_.state;
+    const double nominal = *scene_.time.dt;
+    double dt = std::min(counters_.implicit_dt, scene_.time.end - s.time);
+    for (;;) {
+      const NewtonReport r =
+          implicit_step(m_, dt, implicit_settings_, *solver_, workspace_, counters_.phase_seconds);
+      counters_.newton_iterations += r.iterations;
+      std::string history;
+      for (const double norm : r.residual_norms) history += format(" %.3e", norm);
+      if (r.converged) {
+        if (options_.progress)
+          std::fprintf(stderr,
+                       "otmsoil: newton step %ld t = %.6g s dt = %.4g s: %d iterations, |R|%s N\n",
+                       s.step, s.time, dt, r.iterations, history.c_str());
+        counters_.implicit_dt = std::min(nominal, 2.0 * dt);
+        return dt;
+      }
+      ++counters_.newton_retries;
+      if (0.5 * dt < scene_.solver.dt_floor_fraction * nominal * (1.0 - 1e-12)) {
+        throw Unstable(format("run unstable at step %ld, t = %.6g s, dt = %.6g s: Newton did not "
+                              "converge (%s) and dt is at its floor, solver.dt_floor_fraction = "
+                              "%g of time.dt; residual norms [N]:",
+                              s.step, s.time, dt, r.failure.c_str(),
+                              scene_.solver.dt_floor_fraction) +
+                       history);
+      }
+      dt *= 0.5;
+    }
+  }
+
   void write_probes() {
     probes_.sample(m_, values_);
     probe_table_->row(m_.state.time, values_);
@@ -359,6 +408,10 @@ class TimeLoop {
   double next_checkpoint_time_ = 0.0;          // (checkpoint)
   long checkpoints_ = 0;                       // (checkpoint)
   double wall_before_ = 0.0;                   // (checkpoint: wall time of earlier parts)
+  bool implicit_;
+  ImplicitSettings implicit_settings_;
+  std::unique_ptr<LinearSolver> solver_;
+  NewtonWorkspace workspace_;
   std::vector<double> values_;
   RunResult result_;
 };

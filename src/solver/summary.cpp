@@ -24,6 +24,14 @@ void write_summary(const std::string& dir, const RunRecord& r) {
   summary["dt_critical"] = dt.critical().last();
   summary["dt_critical_estimates"] = dt.critical().estimates();
   summary["dt_smallest_fraction"] = dt.smallest_fraction();
+  const bool implicit = r.scene.solver.scheme == SolverSpec::Scheme::implicit;
+  summary["scheme"] = implicit ? "implicit" : "explicit";
+  if (implicit) {
+    summary["newton"] = {
+        {"iterations", r.counters.newton_iterations},
+        {"retried_steps", r.counters.newton_retries},
+        {"dt_over_critical", r.scene.time.dt.value_or(0.0) / dt.critical().last()}};
+  }
   if (const auto& low = dt.low_dt()) {
     summary["low_dt"] = {{"step", low->step},   {"time", low->time}, {"dt", low->dt},
                          {"point", low->point}, {"x", low->x},       {"y", low->y}};
@@ -46,20 +54,24 @@ void write_summary(const std::string& dir, const RunRecord& r) {
   summary["neighbour_rebuilds"] = m.state.search.rebuilds();
   summary["lme_extended_point_steps"] = m.state.lme_extended_point_steps;
   summary["lme_first_extended_step"] = m.state.lme_first_extended_step;
-  summary["energy"] = {{"kinetic", e.kinetic},
-                       {"stored", e.stored},
-                       {"drag_dissipation", e.drag_dissipation},
-                       {"plastic_dissipation", e.plastic_dissipation},
-                       {"damping_dissipation", e.damping_dissipation},
-                       {"external_work", e.external_work},
-                       {"initial_pore_pressure_work", e.initial_pore_pressure_work},
-                       {"absorbed", e.absorbed},
-                       {"initial", e.initial},
-                       {"residual", e.residual()},
-                       {"budget", e.input},
-                       {"level", e.level()},
-                       {"balance_error", e.relative_error()},
-                       {"balance_error_level", e.level_error()}};
+  if (implicit) {
+    summary["energy"] = nullptr;  // the energy balance is the explicit loop's (README "Implicit")
+  } else {
+    summary["energy"] = {{"kinetic", e.kinetic},
+                         {"stored", e.stored},
+                         {"drag_dissipation", e.drag_dissipation},
+                         {"plastic_dissipation", e.plastic_dissipation},
+                         {"damping_dissipation", e.damping_dissipation},
+                         {"external_work", e.external_work},
+                         {"initial_pore_pressure_work", e.initial_pore_pressure_work},
+                         {"absorbed", e.absorbed},
+                         {"initial", e.initial},
+                         {"residual", e.residual()},
+                         {"budget", e.input},
+                         {"level", e.level()},
+                         {"balance_error", e.relative_error()},
+                         {"balance_error_level", e.level_error()}};
+  }
   if (const auto& g = r.geostatic) {
     summary["initial_state"] = {{"type", "geostatic"},
                                 {"water_table", g->water_table},

@@ -19,6 +19,9 @@ struct RunCounters {
   long point_steps = 0;
   double loop_seconds = 0.0;  // wall time of the dynamic stage's loop [s]
   PhaseSeconds phase_seconds{};
+  // The implicit scheme: the step to try next [s], Newton iterations and retried steps so far.
+  double implicit_dt = 0.0;
+  long newton_iterations = 0, newton_retries = 0;
 };
 
 struct RunRecord {

@@ -18,11 +18,13 @@ TEST(Terzaghi, SeriesMatchesReferenceTable) {
   EXPECT_NEAR(terzaghi_degree(0.2), 0.504088, 1e-6);
 }
 
-TEST(Terzaghi, CoarseColumnMatchesSeries) {
-  const Scene scene = load_scene(test::source_path("input/terzaghi.json"),
-                                 {"geometry.width=0.05", "output.vtu=false", "time.end=8.1"});
+namespace {
+
+// The column's isochrones and degree of consolidation against the series (0.03 p0, 0.02) and
+// the base reaction at the end (1% of the load).
+void expect_matches_series(const Scene& scene, const std::string& name, const char* label) {
   const double q = 1e4;
-  const test::TerzaghiRun run = test::run_terzaghi(scene, "terzaghi");
+  const test::TerzaghiRun run = test::run_terzaghi(scene, name);
   ASSERT_EQ(run.result.exit_code, 0) << run.result.message;
   // Consolidated: the fixed base carries the whole load q times the column width.
   EXPECT_NEAR(run.base_reaction, q * scene.geometry.width, 0.01 * q * scene.geometry.width);
@@ -30,7 +32,27 @@ TEST(Terzaghi, CoarseColumnMatchesSeries) {
   for (std::size_t i = 0; i < run.Tv.size(); ++i) {
     EXPECT_LE(run.pressure_error[i], 0.03) << "T_v = " << run.Tv[i];
     EXPECT_LE(run.degree_error[i], 0.02) << "T_v = " << run.Tv[i];
-    std::printf("Terzaghi T_v = %.1f: max |p - p_ref| / p0 = %.4f, |U - U_ref| = %.4f\n", run.Tv[i],
-                run.pressure_error[i], run.degree_error[i]);
+    std::printf("%s T_v = %.1f: max |p - p_ref| / p0 = %.4f, |U - U_ref| = %.4f\n", label,
+                run.Tv[i], run.pressure_error[i], run.degree_error[i]);
   }
+}
+
+}  // namespace
+
+TEST(Terzaghi, CoarseColumnMatchesSeries) {
+  const Scene scene = load_scene(test::source_path("input/terzaghi.json"),
+                                 {"geometry.width=0.05", "output.vtu=false", "time.end=8.1"});
+  expect_matches_series(scene, "terzaghi", "Terzaghi");
+}
+
+// The same column with the implicit scheme (solver.scheme = "implicit", README "Implicit
+// scheme"): Newmark gamma = 0.6, beta = 0.3025 (numerically damped: the trapezoidal rule leaves
+// the pressure oscillations of the applied load undamped), dt = 0.02 s, about 190 explicit
+// critical steps; the same tolerances as the explicit run.
+TEST(Terzaghi, ImplicitCoarseColumnMatchesSeries) {
+  const Scene scene =
+      load_scene(test::source_path("input/terzaghi.json"),
+                 {"geometry.width=0.05", "output.vtu=false", "time.end=8.1",
+                  "solver.scheme=\"implicit\"", "time.dt=0.02", "solver.newmark_gamma=0.6"});
+  expect_matches_series(scene, "terzaghi_implicit", "Terzaghi implicit");
 }

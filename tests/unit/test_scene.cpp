@@ -680,6 +680,32 @@ TEST(SceneErrors, CheckpointCadence) {
   expect_error_at(too_many, "output.checkpoint_interval", "checkpoints over time.end");
 }
 
+// solver.scheme = "implicit" needs time.dt and refuses what the implicit scheme does not model
+// yet, naming the key.
+TEST(SceneErrors, ImplicitSchemeRequirements) {
+  json j = base();
+  j["solver"]["scheme"] = "implicit";
+  j["time"].erase("dt");
+  expect_error_at(j, "time.dt", "missing required key with solver.scheme = \"implicit\"");
+  j["time"]["dt"] = 0.01;
+  json smoothing = j;
+  smoothing["solver"]["pressure_smoothing"] = "nodal";
+  expect_error_at(smoothing, "solver.pressure_smoothing", "no implicit tangent yet");
+  json consistent = j;
+  consistent["solver"]["integration"] = "consistent";
+  expect_error_at(consistent, "solver.integration", "no implicit tangent yet");
+  json beta = j;
+  beta["solver"]["newmark_gamma"] = 0.6;
+  beta["solver"]["newmark_beta"] = 0.2;
+  expect_error_at(beta, "solver.newmark_beta", "newmark_gamma / 2 <= newmark_beta");
+  const otm::Scene ok = otm::parse_scene(j.dump(), "scene.json");
+  EXPECT_EQ(ok.solver.scheme, otm::SolverSpec::Scheme::implicit);
+  EXPECT_EQ(ok.solver.newmark_beta, 0.25);
+  json damped = j;
+  damped["solver"]["newmark_gamma"] = 0.6;
+  EXPECT_DOUBLE_EQ(otm::parse_scene(damped.dump(), "scene.json").solver.newmark_beta, 0.3025);
+}
+
 // The resolved scene a checkpoint holds reads back as the same scene, and the files it reads
 // are listed.
 TEST(SceneParse, ResolvedJsonReadsBackTheSameScene) {

@@ -1,0 +1,25 @@
+// One step of the seed's implicit scheme: Newton on the frozen step (implicit/newton.hpp) for
+// the increments, then the state advanced to the converged increments by the explicit loop's
+// own phases 2-7 (move, deform, pore pressure and permeability, reconnect, masses, stress:
+// the same formulas the residual evaluated) and Newmark's velocities and accelerations.
+// Reactions are the residual's rows of the prescribed dofs.
+#pragma once
+
+#include "implicit/linear_solver.hpp"
+#include "implicit/newton.hpp"
+#include "solver/explicit_step.hpp"
+#include "solver/model.hpp"
+
+namespace otm {
+
+struct ImplicitSettings {
+  NewmarkParameters newmark;
+  NewtonSettings newton;
+};
+
+// The step from m.state.time to + dt. If Newton does not converge the state is left as it was
+// and the report says why.
+NewtonReport implicit_step(Model& m, double dt, const ImplicitSettings& settings,
+                           LinearSolver& solver, NewtonWorkspace& workspace, PhaseSeconds& seconds);
+
+}  // namespace otm

@@ -1,0 +1,63 @@
+// Newton on the implicit scheme's frozen step (implicit/newton.hpp) converges quadratically:
+// an elastic u-w column (input/terzaghi.json, Hencky, large strain) under a total load of 3 MPa
+// on its drained top (about 20% of compression in the drained limit), gravity on, one step of
+// 0.05 s from rest (about 600 explicit critical steps), solved with UMFPACK. The last
+// iterations square the residual: the logarithm of the last reductions above round-off at least
+// 1.8 times the one before.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "implicit/newton.hpp"
+#include "physics_util.hpp"
+#include "solver/explicit_step.hpp"
+#include "solver/run.hpp"
+
+namespace otm {
+
+TEST(ImplicitNewton, QuadraticConvergenceOnAnElasticColumnUnderLoad) {
+  const Scene scene = load_scene(
+      test::source_path("input/terzaghi.json"),
+      {"loads.0.traction.1=-3e6", "loads.0.time_function.duration=0.05", "gravity.1=-9.81"});
+  Model m = prepare_model(scene);
+  initialise(m);
+  const int per = dofs_per_node(m.settings);
+  const std::size_t nn = m.state.nodes.count;
+  std::vector<char> prescribed(per * nn, 0);
+  for (std::size_t a = 0; a < nn; ++a)
+    for (int d = 0; d < per; ++d) prescribed[per * a + d] = m.boundaries.prescribed(d, a);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(per * nn));
+  const FrozenStep step{m.state, m.settings, m.boundaries, 0.05, {0.5, 0.25}};
+  const auto solver = make_umfpack_solver();
+  NewtonSettings settings;
+  settings.residual_tolerance = 1e-13;
+  NewtonWorkspace workspace;
+  const NewtonReport report = solve_frozen_step(step, prescribed, x, *solver, settings, workspace);
+  ASSERT_TRUE(report.converged) << report.failure;
+  const auto& r = report.residual_norms;
+  for (std::size_t k = 0; k < r.size(); ++k)
+    std::printf("  iteration %zu: |R| = %.3e N\n", k, r[k]);
+  // The top's settlement is a real one: a few cm under 3 MPa on D = 13.5 MPa.
+  double top = 0.0;
+  for (std::size_t a = 0; a < nn; ++a)
+    if (m.state.nodes.y[a] > 1.0 - 1e-9)
+      top = std::min(top, x[static_cast<Eigen::Index>(per * a + 1)]);
+  EXPECT_LT(top, -1e-3);
+  // Quadratic: the rate q_k = log(r_{k+1} / r_k) / log(r_k / r_{k-1}) is 2 in the limit; over
+  // the last two reductions above round-off (r_{k+1} > 1e-11 r_0) it is at least 1.8, and the
+  // residual ends below 1e-12 r_0.
+  std::vector<double> rates;
+  for (std::size_t k = 1; k + 1 < r.size() && r[k + 1] > 1e-11 * r[0]; ++k)
+    rates.push_back(std::log(r[k + 1] / r[k]) / std::log(r[k] / r[k - 1]));
+  ASSERT_GE(rates.size(), 2u);
+  const int checked = 2;
+  for (std::size_t k = rates.size() - 2; k < rates.size(); ++k)
+    EXPECT_GE(rates[k], 1.8) << "rate " << k + 1 << " of " << rates.size();
+  EXPECT_LT(r.back(), 1e-12 * r[0]);
+  EXPECT_GE(report.iterations, 3);
+  std::printf("  %d iterations, %d checked for the quadratic rate, top settlement %.4f m\n",
+              report.iterations, checked, -top);
+}
+
+}  // namespace otm
