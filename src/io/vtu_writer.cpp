@@ -187,6 +187,8 @@ struct CsvTable::Impl {
   std::string path;
   std::FILE* file = nullptr;
   std::size_t columns = 0;
+  std::uint64_t bytes = 0;  // the file's size once flushed (counted: ftell of an append stream
+                            // before its first write is not the file's end)
 };
 
 CsvTable::CsvTable(const std::string& path, const std::vector<std::string>& columns)
@@ -200,6 +202,7 @@ CsvTable::CsvTable(const std::string& path, const std::vector<std::string>& colu
   for (const std::string& column : columns) header += "," + column;
   header += "\n";
   if (std::fputs(header.c_str(), impl_->file) < 0) throw std::runtime_error("cannot write " + path);
+  impl_->bytes = header.size();
 }
 
 CsvTable::CsvTable(const std::string& path, const std::vector<std::string>& columns,
@@ -218,12 +221,11 @@ CsvTable::CsvTable(const std::string& path, const std::vector<std::string>& colu
   if (error) throw std::runtime_error("cannot truncate " + path + ": " + error.message());
   impl_->file = std::fopen(path.c_str(), "a");
   if (!impl_->file) throw std::runtime_error("cannot write " + path);
+  impl_->bytes = resume_at;
 }
 
 std::uint64_t CsvTable::bytes() const {
-  const long at = std::ftell(impl_->file);
-  if (at < 0) throw std::runtime_error("cannot write " + impl_->path);
-  return static_cast<std::uint64_t>(at);
+  return impl_->bytes;
 }
 
 CsvTable::~CsvTable() {
@@ -240,6 +242,7 @@ void CsvTable::row(double time, const std::vector<double>& values) {
   line += "\n";
   if (std::fputs(line.c_str(), impl_->file) < 0)
     throw std::runtime_error("cannot write " + impl_->path);
+  impl_->bytes += line.size();
 }
 
 void CsvTable::flush() {

@@ -166,6 +166,24 @@ TEST(Resume, EmbankmentInItsDynamicStage) {
   expect_resumes_identical(scene, {{23, 2, 1}, {118, 1, 2}});
 }
 
+// A resumed run interrupted again, one step later and before its first probes row (probes every
+// 7 steps), resumes once more to the uninterrupted result: the second checkpoint counts the
+// probes.csv bytes the first resume kept.
+TEST(Resume, InterruptedTwice) {
+  const fs::path root = test::scratch_directory();
+  const Scene scene = terzaghi({"output.probe_every=7"});
+  ASSERT_EQ(run_scene(scene, quiet(root / "full", 1)).exit_code, kExitOk);
+  RunOptions first = quiet(root / "cut", 1);
+  first.interrupt_after_step = 50;
+  ASSERT_EQ(run_scene(scene, first).exit_code, kExitInterrupted);
+  RunOptions second = quiet(root / "cut", 2);
+  second.interrupt_after_step = 51;
+  ASSERT_EQ(resume_run((root / "cut").string(), second).exit_code, kExitInterrupted);
+  ASSERT_EQ(resume_run((root / "cut").string(), quiet(root / "cut", 1)).exit_code, kExitOk);
+  expect_same_outputs(root / "full", root / "cut");
+  fs::remove_all(root);
+}
+
 // Periodic checkpoints (output.checkpoint_every) leave the results unchanged, and a resume
 // from the last of them ends where the run ended.
 TEST(Resume, PeriodicCheckpointsChangeNothing) {
