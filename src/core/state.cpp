@@ -110,39 +110,7 @@ std::vector<Array*> Points::arrays() {
 
 void Points::resize(std::size_t n) {
   count = n;
-  for (Array* a : {&x,
-                   &y,
-                   &x0,
-                   &y0,
-                   &volume,
-                   &volume0,
-                   &Fxy,
-                   &Fyx,
-                   &J,
-                   &porosity,
-                   &porosity0,
-                   &density,
-                   &permeability,
-                   &pore_pressure,
-                   &pore_pressure0,
-                   &sxx,
-                   &syy,
-                   &szz,
-                   &sxy,
-                   &div_w,
-                   &lambda_x,
-                   &lambda_y,
-                   &be_xy,
-                   &cohesion,
-                   &plastic_strain,
-                   &dFxy,
-                   &dFyx,
-                   &metric_xx,
-                   &metric_xy,
-                   &metric_yy,
-                   &reference_stretch_xy}) {
-    a->assign(n, 0.0);
-  }
+  for (Array* a : arrays()) a->assign(n, 0.0);
   for (Array* a : {&Fxx, &Fyy, &J, &be_xx, &be_yy, &be_zz, &dFxx, &dFyy, &reference_stretch_xx,
                    &reference_stretch_yy}) {
     a->assign(n, 1.0);
