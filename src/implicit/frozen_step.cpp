@@ -25,12 +25,11 @@ Kinematics kinematics(const FrozenStep& s) {
 }
 
 double acceleration(const FrozenStep& s, double increment, double v, double a) {
-  const double b = s.newmark.beta, dt = s.dt;
-  return (increment - dt * v - dt * dt * (0.5 - b) * a) / (b * dt * dt);
+  return newmark_acceleration(s.newmark, s.dt, increment, v, a);
 }
 
 double velocity(const FrozenStep& s, double a_next, double v, double a) {
-  return v + s.dt * ((1.0 - s.newmark.gamma) * a + s.newmark.gamma * a_next);
+  return newmark_velocity(s.newmark, s.dt, a_next, v, a);
 }
 
 // The nodal accelerations (u, w) and the relative water velocity at t_{n+1}.
@@ -137,6 +136,15 @@ Vec2 node_position(const FrozenStep& s, const Eigen::VectorXd& x, int per_node, 
 }
 
 }  // namespace
+
+double newmark_acceleration(const NewmarkParameters& p, double dt, double increment, double v,
+                            double a) {
+  return (increment - dt * v - dt * dt * (0.5 - p.beta) * a) / (p.beta * dt * dt);
+}
+
+double newmark_velocity(const NewmarkParameters& p, double dt, double a_next, double v, double a) {
+  return v + dt * ((1.0 - p.gamma) * a + p.gamma * a_next);
+}
 
 int dofs_per_node(const Settings& settings) {
   return settings.dry ? 2 : 4;

@@ -41,6 +41,12 @@ struct NewmarkParameters {
   double gamma = 0.5, beta = 0.25;
 };
 
+// Newmark at t_{n+1} of one dof from its increment over the step and its velocity v and
+// acceleration a at t_n.
+double newmark_acceleration(const NewmarkParameters& p, double dt, double increment, double v,
+                            double a);
+double newmark_velocity(const NewmarkParameters& p, double dt, double a_next, double v, double a);
+
 // One step from the state at its start to t_next = state.time + dt.
 struct FrozenStep {
   const State& start;

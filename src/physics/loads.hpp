@@ -59,6 +59,11 @@ struct Boundaries {
   bool prescribed(int dof, std::size_t node) const {
     return constraint[dof][node] == Constraint::prescribed;
   }
+  // The velocity a prescribed dof follows at time t (0 for a fixed one) [m/s].
+  double prescribed_velocity(int dof, std::size_t node, double t) const {
+    const int k = prescribed_index[dof][node];
+    return k < 0 ? 0.0 : prescribed_velocities[k].at(t);
+  }
 };
 
 // Horizontal base acceleration at time t [m/s^2].

@@ -18,14 +18,12 @@ void predict(Nodes& nodes, const Boundaries& boundaries, double t, double dt, in
   for (int d = 0; d < dof_count; ++d) {
     Array &disp = *a.disp[d], &inc = *a.inc[d], &vel = *a.vel[d], &acc = *a.acc[d];
     const auto& constraint = boundaries.constraint[d];
-    const auto& index = boundaries.prescribed_index[d];
-    const auto& prescribed = boundaries.prescribed_velocities;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < nn; ++i) {
       if (constraint[i] == Constraint::prescribed) {
-        const int k = index[i];
-        const double v0 = k < 0 ? 0.0 : prescribed[k].at(t);
-        const double v1 = k < 0 ? 0.0 : prescribed[k].at(t + dt);
+        const int k = boundaries.prescribed_index[d][i];
+        const double v0 = k < 0 ? 0.0 : boundaries.prescribed_velocities[k].at(t);
+        const double v1 = k < 0 ? 0.0 : boundaries.prescribed_velocities[k].at(t + dt);
         inc[i] = 0.5 * dt * (v0 + v1);
         acc[i] = (v1 - v0) / dt;
         vel[i] = v1;
@@ -578,17 +576,20 @@ void correct(Nodes& nodes, const Boundaries& boundaries, double dt, int dof_coun
   }
 }
 
-bool explicit_step(State& state, const Settings& settings, const Boundaries& boundaries,
-                   Scratch& scratch, double dt, PhaseSeconds& seconds) {
-  const double t = state.time;
-  auto timed = [&seconds](Phase phase, auto&& run) {
-    const double start = omp_get_wtime();
-    run();
-    seconds[phase] += omp_get_wtime() - start;
-  };
-  bool finite = true;
-  const int dofs = settings.dry ? 2 : 4;
-  timed(kPredict, [&] { predict(state.nodes, boundaries, t, dt, dofs); });
+namespace {
+
+template <class Run>
+void timed(PhaseSeconds& seconds, Phase phase, Run&& run) {
+  const double start = omp_get_wtime();
+  run();
+  seconds[phase] += omp_get_wtime() - start;
+}
+
+}  // namespace
+
+void advance_configuration(State& state, const Settings& settings, const Boundaries& boundaries,
+                           Scratch& scratch, PhaseSeconds& seconds) {
+  auto timed = [&seconds](Phase phase, auto&& run) { otm::timed(seconds, phase, run); };
   timed(kMove, [&] { move(state.nodes, state.points, state.shape); });
   timed(kDeform, [&] {
     deform(state.points, state.nodes, state.shape, scratch.delta_ln_J, scratch.delta_div_w,
@@ -610,6 +611,16 @@ bool explicit_step(State& state, const Settings& settings, const Boundaries& bou
   timed(kReconnect, [&] { reconnect(state, settings, boundaries); });
   timed(kLumpMasses, [&] { lump_masses(state, settings, scratch); });
   timed(kEffectiveStress, [&] { effective_stress(state.points, settings, scratch); });
+}
+
+bool explicit_step(State& state, const Settings& settings, const Boundaries& boundaries,
+                   Scratch& scratch, double dt, PhaseSeconds& seconds) {
+  const double t = state.time;
+  auto timed = [&seconds](Phase phase, auto&& run) { otm::timed(seconds, phase, run); };
+  bool finite = true;
+  const int dofs = settings.dry ? 2 : 4;
+  timed(kPredict, [&] { predict(state.nodes, boundaries, t, dt, dofs); });
+  advance_configuration(state, settings, boundaries, scratch, seconds);
   timed(kAccelerations,
         [&] { finite = accelerations(state, settings, boundaries, scratch, t + dt, dt); });
   timed(kCorrect, [&] { correct(state.nodes, boundaries, dt, dofs); });

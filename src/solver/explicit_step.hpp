@@ -78,6 +78,12 @@ inline bool accelerations(Model& m, double t, double dt) {
 // 9. Newmark corrector (u only when dof_count is 2).
 void correct(Nodes& nodes, const Boundaries& boundaries, double dt, int dof_count = 4);
 
+// Phases 2-7 with the step's nodal increments in Nodes::du*, dw*: move, deform, pore pressure
+// and permeability, reconnect, lump masses, effective stress. The explicit step runs it between
+// predictor and solve; the implicit step with the increments Newton converged to.
+void advance_configuration(State& state, const Settings& settings, const Boundaries& boundaries,
+                           Scratch& scratch, PhaseSeconds& seconds);
+
 // One whole step from state.time to state.time + dt; adds the seconds of each phase to
 // `seconds`. A dry model (Settings::dry) skips all w work: no w predictor/corrector, no div w,
 // no pore pressure phase, no water masses or drag, and a scalar solve per node and direction.
