@@ -32,12 +32,26 @@ double velocity(const FrozenStep& s, double a_next, double v, double a) {
   return newmark_velocity(s.newmark, s.dt, a_next, v, a);
 }
 
-// The nodal accelerations (u, w) and the relative water velocity at t_{n+1}.
+// The nodal accelerations (u, w) and the relative water velocity at t_{n+1}; with magnitudes,
+// also the same formulas evaluated on absolute values (the size of what cancels in them).
 struct NodeMotion {
   std::vector<Vec2> au, aw, wdot;
+  std::vector<Vec2> au_size, aw_size, wdot_size;
 };
 
-NodeMotion node_motion(const FrozenStep& s, const Eigen::VectorXd& x, int per_node) {
+double acceleration_size(const FrozenStep& s, double increment, double v, double a) {
+  const double b = s.newmark.beta, dt = s.dt;
+  return (std::abs(increment) + dt * std::abs(v) + dt * dt * std::abs(0.5 - b) * std::abs(a)) /
+         (b * dt * dt);
+}
+
+double velocity_size(const FrozenStep& s, double a_next_size, double v, double a) {
+  const double g = s.newmark.gamma;
+  return std::abs(v) + s.dt * (std::abs(1.0 - g) * std::abs(a) + g * a_next_size);
+}
+
+NodeMotion node_motion(const FrozenStep& s, const Eigen::VectorXd& x, int per_node,
+                       bool magnitudes = false) {
   const Nodes& n = s.start.nodes;
   NodeMotion m;
   m.au.resize(n.count);
@@ -54,6 +68,21 @@ NodeMotion node_motion(const FrozenStep& s, const Eigen::VectorXd& x, int per_no
                    velocity(s, m.aw[a][1], n.wvy[a], n.way[a])};
     }
   }
+  if (!magnitudes) return m;
+  m.au_size.resize(n.count);
+  m.aw_size.assign(n.count, {0.0, 0.0});
+  m.wdot_size.assign(n.count, {0.0, 0.0});
+  for (std::size_t a = 0; a < n.count; ++a) {
+    const Eigen::Index i = static_cast<Eigen::Index>(per_node * a);
+    m.au_size[a] = {acceleration_size(s, x[i], n.vx[a], n.ax[a]),
+                    acceleration_size(s, x[i + 1], n.vy[a], n.ay[a])};
+    if (per_node == 4) {
+      m.aw_size[a] = {acceleration_size(s, x[i + 2], n.wvx[a], n.wax[a]),
+                      acceleration_size(s, x[i + 3], n.wvy[a], n.way[a])};
+      m.wdot_size[a] = {velocity_size(s, m.aw_size[a][0], n.wvx[a], n.wax[a]),
+                        velocity_size(s, m.aw_size[a][1], n.wvy[a], n.way[a])};
+    }
+  }
   return m;
 }
 
@@ -62,6 +91,7 @@ struct PointIterate {
   Tensor2 dF, dF_inv;
   double J_d = 1.0, V = 0.0, V_n = 0.0, V0 = 0.0;
   double n = 0.0, Q = 0.0, dQ_dn = 0.0, p = 0.0, log_change = 0.0;  // log_change: ln J_d + div dw
+  double p_size = 0.0;  // |p_n| + Q (|ln J_d| + sum |dw_a . g_a|): the size of what p sums
   double k = 0.0, dk_dJd = 0.0;
   double mass = 0.0, mass_w = 0.0, mass_n = 0.0, drag = 0.0;
   SymTensor b, tau;
@@ -73,14 +103,17 @@ PointIterate evaluate(const FrozenStep& s, std::size_t p, const Eigen::VectorXd&
   const Points& pt = s.start.points;
   const Settings& set = s.settings;
   PointIterate r;
-  double gxx = 0.0, gxy = 0.0, gyx = 0.0, gyy = 0.0, div_w = 0.0;
+  double gxx = 0.0, gxy = 0.0, gyx = 0.0, gyy = 0.0, div_w = 0.0, div_w_size = 0.0;
   for (int e = t.offset[p]; e < t.offset[p + 1]; ++e) {
     const Eigen::Index i = static_cast<Eigen::Index>(per_node * t.node[e]);
     gxx += x[i] * t.dNdx[e];
     gxy += x[i] * t.dNdy[e];
     gyx += x[i + 1] * t.dNdx[e];
     gyy += x[i + 1] * t.dNdy[e];
-    if (per_node == 4) div_w += x[i + 2] * t.dNdx[e] + x[i + 3] * t.dNdy[e];
+    if (per_node == 4) {
+      div_w += x[i + 2] * t.dNdx[e] + x[i + 3] * t.dNdy[e];
+      div_w_size += std::abs(x[i + 2] * t.dNdx[e]) + std::abs(x[i + 3] * t.dNdy[e]);
+    }
   }
   r.dF = {1.0 + gxx, gxy, gyx, 1.0 + gyy};
   r.J_d = r.dF.det();
@@ -112,8 +145,12 @@ PointIterate evaluate(const FrozenStep& s, std::size_t p, const Eigen::VectorXd&
   }
   r.Q = storage_modulus(r.n, set.water_bulk_modulus, set.grain_bulk_modulus);
   r.dQ_dn = -r.Q * r.Q * (1.0 / set.water_bulk_modulus - 1.0 / set.grain_bulk_modulus);
-  r.log_change = std::log(r.J_d) + div_w;
+  // ln J_d from J_d - 1 (log1p), not from J_d: its absolute precision is then relative to the
+  // volume change, and Q times it stays far below the step's pore-pressure change.
+  const double log_Jd = std::log1p(gxx + gyy + gxx * gyy - gxy * gyx);
+  r.log_change = log_Jd + div_w;
   r.p = pt.pore_pressure[p] - r.Q * r.log_change;
+  r.p_size = std::abs(pt.pore_pressure[p]) + r.Q * (std::abs(log_Jd) + div_w_size);
   r.k = hydraulic_conductivity(set.permeability_law, set.permeability0, pt.porosity0[p], J);
   r.dk_dJd = pt.J[p] * hydraulic_conductivity_derivative(set.permeability_law, set.permeability0,
                                                          pt.porosity0[p], J);
@@ -150,13 +187,16 @@ int dofs_per_node(const Settings& settings) {
   return settings.dry ? 2 : 4;
 }
 
-void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::VectorXd& R) {
+void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::VectorXd& R,
+                     Eigen::VectorXd* size) {
   const int per = dofs_per_node(s.settings);
   const bool wet = per == 4;
   const ShapeTable& t = s.start.shape;
   R.setZero(x.size());
-  const NodeMotion motion = node_motion(s, x, per);
+  if (size) size->setZero(x.size());
+  const NodeMotion motion = node_motion(s, x, per, size != nullptr);
   const Vec2 g = effective_gravity(s);
+  const Vec2 g_size = {std::abs(g[0]), std::abs(g[1])};
   for (std::size_t p = 0; p < s.start.points.count; ++p) {
     const PointIterate r = evaluate(s, p, x, per);
     for (int e = t.offset[p], k = 0; e < t.offset[p + 1]; ++e, ++k) {
@@ -170,11 +210,28 @@ void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::Vecto
       }
       R[i] += r.V0 * (r.tau.xx * h[0] + r.tau.xy * h[1]) - r.V * r.p * h[0];
       R[i + 1] += r.V0 * (r.tau.xy * h[0] + r.tau.yy * h[1]) - r.V * r.p * h[1];
+      if (size) {
+        const Vec2 ha = {std::abs(h[0]), std::abs(h[1])};
+        const double txx = std::abs(r.tau.xx), txy = std::abs(r.tau.xy), tyy = std::abs(r.tau.yy);
+        for (int d = 0; d < 2; ++d) {
+          const double inertia =
+              r.mass * (motion.au_size[a][d] + g_size[d]) + r.mass_w * motion.aw_size[a][d];
+          (*size)[i + d] += N * inertia + r.V * r.p_size * ha[d];
+        }
+        (*size)[i] += r.V0 * (txx * ha[0] + txy * ha[1]);
+        (*size)[i + 1] += r.V0 * (txy * ha[0] + tyy * ha[1]);
+      }
       if (!wet) continue;
       for (int d = 0; d < 2; ++d) {
         R[i + 2 + d] += N * (r.mass_w * (motion.au[a][d] - g[d]) + r.mass_n * motion.aw[a][d] +
                              r.drag * motion.wdot[a][d]) -
                         r.V * r.p * h[d];
+        if (size) {
+          (*size)[i + 2 + d] +=
+              N * (r.mass_w * (motion.au_size[a][d] + g_size[d]) + r.mass_n * motion.aw_size[a][d] +
+                   r.drag * motion.wdot_size[a][d]) +
+              r.V * r.p_size * std::abs(h[d]);
+        }
       }
     }
   }
@@ -185,8 +242,11 @@ void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::Vecto
       const Vec2 xa = node_position(s, x, per, a), xb = node_position(s, x, per, b);
       const double length = std::hypot(xb[0] - xa[0], xb[1] - xa[1]);
       for (const int node : {a, b}) {
-        for (int d = 0; d < 2; ++d)
-          R[static_cast<Eigen::Index>(per * node + d)] -= 0.5 * length * load.traction[d] * scale;
+        for (int d = 0; d < 2; ++d) {
+          const Eigen::Index i = static_cast<Eigen::Index>(per * node + d);
+          R[i] -= 0.5 * length * load.traction[d] * scale;
+          if (size) (*size)[i] += 0.5 * length * std::abs(load.traction[d] * scale);
+        }
       }
     }
   }
@@ -198,6 +258,10 @@ void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::Vecto
         const Eigen::Index i = static_cast<Eigen::Index>(per * node);
         R[i + 2] += 0.5 * bc.pore_pressure * (xb[1] - xa[1]);
         R[i + 3] -= 0.5 * bc.pore_pressure * (xb[0] - xa[0]);
+        if (size) {
+          (*size)[i + 2] += 0.5 * std::abs(bc.pore_pressure * (xb[1] - xa[1]));
+          (*size)[i + 3] += 0.5 * std::abs(bc.pore_pressure * (xb[0] - xa[0]));
+        }
       }
     }
   }

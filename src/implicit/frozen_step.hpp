@@ -59,8 +59,13 @@ struct FrozenStep {
 // 4 (u and w), or 2 in a dry scene.
 int dofs_per_node(const Settings& settings);
 
-// R at the increments x (sized dofs_per_node * nodes).
-void frozen_residual(const FrozenStep& step, const Eigen::VectorXd& x, Eigen::VectorXd& R);
+// R at the increments x (sized dofs_per_node * nodes). With size, also the force scale of each
+// row: the sum of the magnitudes of the terms R adds up, each evaluated on absolute values (so
+// |p_n| + Q (|ln J_d| + sum |dw . g|) for the pressure, the Newmark sums on |increment|, |v|
+// and |a|). Round-off leaves R at a small multiple of machine epsilon times it, which the
+// Newton convergence test (implicit/newton.hpp) measures against.
+void frozen_residual(const FrozenStep& step, const Eigen::VectorXd& x, Eigen::VectorXd& R,
+                     Eigen::VectorXd* size = nullptr);
 
 // dR/dx at x, as triplets in a fixed order (point by point, then the boundary segments); the
 // duplicates sum in setFromTriplets.

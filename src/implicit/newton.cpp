@@ -1,6 +1,8 @@
 #include "implicit/newton.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace otm {
 
@@ -10,6 +12,14 @@ double free_norm(const Eigen::VectorXd& R, const std::vector<Eigen::Index>& free
   double sum = 0.0;
   for (const Eigen::Index i : free) sum += R[i] * R[i];
   return std::sqrt(sum);
+}
+
+// The round-off of the node coordinates: a few units in the last place of the largest one.
+double coordinate_resolution(const Nodes& n) {
+  double largest = 0.0;
+  for (std::size_t a = 0; a < n.count; ++a)
+    largest = std::max({largest, std::abs(n.x[a]), std::abs(n.y[a])});
+  return kCoordinateUlps * std::numeric_limits<double>::epsilon() * largest;
 }
 
 }  // namespace
@@ -26,11 +36,15 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
     free.push_back(i);
   }
   const auto nf = static_cast<Eigen::Index>(free.size());
-  Eigen::VectorXd R, trial_R;
-  frozen_residual(step, x, R);
+  Eigen::VectorXd R, trial_R, size, trial_size;
+  frozen_residual(step, x, R, &size);
   double norm = free_norm(R, free);
   report.residual_norms.push_back(norm);
-  const double first = norm;
+  report.force_scale = free_norm(size, free);
+  const double resolution = coordinate_resolution(step.start.nodes);
+  const auto small = [&](double residual, double scale) {
+    return residual <= settings.residual_tolerance * scale || residual <= settings.residual_floor;
+  };
   std::vector<Eigen::Triplet<double>>& all = workspace.all;
   std::vector<Eigen::Triplet<double>>& kept = workspace.kept;
   Eigen::SparseMatrix<double> K(nf, nf);
@@ -39,7 +53,7 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
       report.failure = "non-finite residual";
       return report;
     }
-    if (norm <= settings.residual_tolerance * first || norm <= settings.residual_floor) {
+    if (small(norm, report.force_scale)) {
       report.converged = true;
       return report;
     }
@@ -65,12 +79,14 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
       for (Eigen::Index k = 0; k < nf; ++k)
         trial[free[static_cast<std::size_t>(k)]] =
             x[free[static_cast<std::size_t>(k)]] + alpha * dx[k];
-      frozen_residual(step, trial, trial_R);
+      frozen_residual(step, trial, trial_R, &trial_size);
       const double trial_norm = free_norm(trial_R, free);
       if ((std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm) || cut == 10) {
         x = trial;
-        R = trial_R;
+        R.swap(trial_R);
+        size.swap(trial_size);
         norm = trial_norm;
+        report.force_scale = free_norm(size, free);
         break;
       }
       alpha *= 0.5;
@@ -79,13 +95,14 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
     report.residual_norms.push_back(norm);
     double x_norm = 0.0;
     for (const Eigen::Index i : free) x_norm += x[i] * x[i];
-    if (alpha * dx.norm() <= settings.increment_tolerance * std::sqrt(x_norm) &&
-        std::isfinite(norm)) {
+    const double correction = alpha * dx.norm();
+    if (std::isfinite(norm) && (correction <= settings.increment_tolerance * std::sqrt(x_norm) ||
+                                alpha * dx.lpNorm<Eigen::Infinity>() <= resolution)) {
       report.converged = true;
       return report;
     }
   }
-  report.converged = norm <= settings.residual_tolerance * first || norm <= settings.residual_floor;
+  report.converged = small(norm, report.force_scale);
   if (!report.converged) report.failure = "no convergence within the iteration limit";
   return report;
 }

@@ -2,11 +2,21 @@
 // the free dofs, with a backtracking line search. Prescribed dofs keep the values they have in x
 // and are eliminated from the system.
 //
-// Convergence: the free residual's norm falls below residual_tolerance times the first
-// iteration's (or below the absolute floor residual_floor [N]), or the Newton correction's norm
-// below increment_tolerance times the norm of x (which ends the iterations at the round-off
-// floor of the residual, when the step's first residual was already small). The line search halves
-// the step while the residual norm does not fall by 1e-4 of the step fraction, at most 10 times.
+// Convergence, tested after each iteration:
+// - equilibrium: the free residual's norm is below residual_tolerance times the norm of the
+//   free rows' force scale (frozen_residual's size: the magnitudes of the terms the residual
+//   sums), or below the absolute floor residual_floor [N]. A test relative to the first
+//   iteration's residual is not one of equilibrium: a step that starts near equilibrium would
+//   have to reach round-off, and one that starts far from it could stop early;
+// - a vanishing correction: the Newton correction's norm is below increment_tolerance times the
+//   norm of x, or its largest component below the round-off of the node coordinates
+//   (kCoordinateUlps units in the last place of the largest one), which no iteration can
+//   improve on. This ends the iterations where round-off holds the residual above the
+//   equilibrium test: on a stiff undrained column (K_w = 1e10 Pa) under the first, tiny load
+//   steps the skeleton's and the pore pressure's absolute precision (the modulus times machine
+//   epsilon) is more than 1e-8 of the forces.
+// The line search halves the step while the residual norm does not fall by 1e-4 of the step
+// fraction, at most 10 times.
 #pragma once
 
 #include <vector>
@@ -15,6 +25,8 @@
 #include "implicit/linear_solver.hpp"
 
 namespace otm {
+
+inline constexpr double kCoordinateUlps = 4.0;
 
 struct NewtonSettings {
   double residual_tolerance = 1e-8;
@@ -27,6 +39,7 @@ struct NewtonReport {
   bool converged = false;
   int iterations = 0;
   std::vector<double> residual_norms;  // of the free rows, before each iteration and at the end
+  double force_scale = 0.0;            // of the free rows at the last iterate [N]
   std::string failure;                 // why it stopped, if it did not converge
 };
 

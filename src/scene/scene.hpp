@@ -158,7 +158,7 @@ struct SolverSpec {
   enum class Scheme { explicit_, implicit };
   Scheme scheme = Scheme::explicit_;
   double newmark_gamma = 0.5, newmark_beta = 0.25;
-  double newton_tolerance = 1e-8;             // on |R| relative to the step's first residual
+  double newton_tolerance = 1e-8;             // on |R| relative to its force scale
   double newton_increment_tolerance = 1e-10;  // on |correction| relative to |increments|
   int newton_max_iterations = 25;
   // A step whose Newton does not converge is retried with dt halved, down to this fraction of

@@ -329,8 +329,9 @@ class TimeLoop {
       if (r.converged) {
         if (options_.progress)
           std::fprintf(stderr,
-                       "otmsoil: newton step %ld t = %.6g s dt = %.4g s: %d iterations, |R|%s N\n",
-                       s.step, s.time, dt, r.iterations, history.c_str());
+                       "otmsoil: newton step %ld t = %.6g s dt = %.4g s: %d iterations, |R|%s N "
+                       "(force scale %.3e N)\n",
+                       s.step, s.time, dt, r.iterations, history.c_str(), r.force_scale);
         counters_.implicit_dt = std::min(nominal, 2.0 * dt);
         return dt;
       }
@@ -338,9 +339,9 @@ class TimeLoop {
       if (0.5 * dt < scene_.solver.dt_floor_fraction * nominal * (1.0 - 1e-12)) {
         throw Unstable(format("run unstable at step %ld, t = %.6g s, dt = %.6g s: Newton did not "
                               "converge (%s) and dt is at its floor, solver.dt_floor_fraction = "
-                              "%g of time.dt; residual norms [N]:",
+                              "%g of time.dt; force scale %.3e N, residual norms [N]:",
                               s.step, s.time, dt, r.failure.c_str(),
-                              scene_.solver.dt_floor_fraction) +
+                              scene_.solver.dt_floor_fraction, r.force_scale) +
                        history);
       }
       dt *= 0.5;
