@@ -95,7 +95,10 @@ struct PointIterate {
   double k = 0.0, dk_dJd = 0.0;
   double mass = 0.0, mass_w = 0.0, mass_n = 0.0, drag = 0.0;
   SymTensor b, tau;
-  std::vector<Vec2> h;  // dF^-T g of each entry
+  std::vector<Vec2> h;   // dF^-T g of each entry
+  std::vector<Vec2> ht;  // consistent integration: the test gradients dF^-T (g + xi_a N)
+  // The test-function gradient of entry k in the forces (h itself under point integration).
+  const Vec2& test(int k) const { return ht.empty() ? h[k] : ht[k]; }
 };
 
 PointIterate evaluate(const FrozenStep& s, std::size_t p, const Eigen::VectorXd& x, int per_node) {
@@ -122,6 +125,17 @@ PointIterate evaluate(const FrozenStep& s, std::size_t p, const Eigen::VectorXd&
   for (int e = t.offset[p]; e < t.offset[p + 1]; ++e) {
     r.h.push_back({r.dF_inv.xx * t.dNdx[e] + r.dF_inv.yx * t.dNdy[e],
                    r.dF_inv.xy * t.dNdx[e] + r.dF_inv.yy * t.dNdy[e]});
+  }
+  if (set.consistent_integration) {
+    // The step start's corrections xi_a, pushed forward with the gradient they correct: under a
+    // homogeneous dF the boundary integral, sum V grad N and sum V N of xi's definition transform
+    // so that xi -> dF^-T xi.
+    const IntegrationCorrection& c = s.start.integration;
+    for (int e = t.offset[p]; e < t.offset[p + 1]; ++e) {
+      const int a = t.node[e];
+      const double gx = t.dNdx[e] + c.xi_x[a] * t.N[e], gy = t.dNdy[e] + c.xi_y[a] * t.N[e];
+      r.ht.push_back({r.dF_inv.xx * gx + r.dF_inv.yx * gy, r.dF_inv.xy * gx + r.dF_inv.yy * gy});
+    }
   }
   r.V_n = pt.volume[p];
   r.V0 = pt.volume0[p];
@@ -202,7 +216,7 @@ void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::Vecto
     for (int e = t.offset[p], k = 0; e < t.offset[p + 1]; ++e, ++k) {
       const int a = t.node[e];
       const double N = t.N[e];
-      const Vec2& h = r.h[k];
+      const Vec2& h = r.test(k);
       const Eigen::Index i = static_cast<Eigen::Index>(per * a);
       for (int d = 0; d < 2; ++d) {
         const double inertia_u = r.mass * (motion.au[a][d] - g[d]) + r.mass_w * motion.aw[a][d];
@@ -323,7 +337,7 @@ void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
         const double dp = dp_dJd * dJd;
         for (int i = 0; i < count; ++i) {
           const int a = t.node[first + i];
-          const Vec2& ha = r.h[i];
+          const Vec2& ha = r.test(i);
           const double N = t.N[first + i];
           const double hak = ha[k];
           // Skeleton: V0 (dtau h_a - h_a,k tau h_b).
@@ -357,7 +371,7 @@ void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
         const double gbk = k == 0 ? gbx : gby;
         for (int i = 0; i < count; ++i) {
           const int a = t.node[first + i];
-          const Vec2& ha = r.h[i];
+          const Vec2& ha = r.test(i);
           for (int d = 0; d < 2; ++d) {
             const double value = r.V * r.Q * gbk * ha[d];
             add(a, d, node_b, 2 + k, value);

@@ -61,9 +61,6 @@ void check_implicit(const Scene& s, const Obj& root) {
   if (s.solver.pressure_smoothing == SolverSpec::PressureSmoothing::nodal)
     (solver / "pressure_smoothing")
         .fail("\"nodal\" has no implicit tangent yet" + why + "; allowed \"none\"");
-  if (s.solver.integration == SolverSpec::Integration::consistent)
-    (solver / "integration")
-        .fail("\"consistent\" has no implicit tangent yet" + why + "; allowed \"point\"");
   if (s.solver.mass_damping > 0.0)
     (solver / "mass_damping")
         .fail(fmt(s.solver.mass_damping) + " is not modelled" + why + "; allowed 0");

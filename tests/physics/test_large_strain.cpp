@@ -193,6 +193,18 @@ TEST(LargeStrainConsolidation, TransientMatchesFiniteStrainSolution) {
       Tv);
 }
 
+// The same column with the implicit scheme (README "Implicit scheme"): Newmark gamma = 0.6,
+// beta = 0.3025, dt = 1 ms, about 100 explicit critical steps (T_v = 0.0088 per step).
+TEST(LargeStrainConsolidation, ImplicitTransientMatchesFiniteStrainSolution) {
+  const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
+  expect_within_reference_tolerances(
+      run_transient(0.1,
+                    {"geometry.width=0.05", "solver.integration=\"point\"", "time.end=0.125",
+                     "solver.scheme=\"implicit\"", "time.dt=0.001", "solver.newmark_gamma=0.6"},
+                    Tv, "large_strain_transient_implicit"),
+      Tv);
+}
+
 // The same at m_v q = 1, the load of the §3.2 table (the column ends at J = e^-1, s = 0.632 H),
 // on the scene's plate: 8 cells wide between smooth walls, h = 0.025 m, with the consistent
 // integration (solver.integration). With point integration the same plate stops within 10 ms
@@ -203,6 +215,18 @@ TEST(LargeStrainConsolidation, TransientMatchesFiniteStrainSolutionAtUnitMvQ) {
   const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
   expect_within_reference_tolerances(
       run_transient(1.0, {"time.end=0.125"}, Tv, "large_strain_transient_unit"), Tv);
+}
+
+// The same plate with the implicit scheme: consistent integration with the step start's
+// corrections pushed forward (README "Implicit scheme"), gamma = 0.6, beta = 0.3025, dt = 1 ms
+// (about 60 explicit critical steps of the compressed plate).
+TEST(LargeStrainConsolidation, ImplicitTransientMatchesFiniteStrainSolutionAtUnitMvQ) {
+  const std::vector<double> Tv = {0.1, 0.2, 0.5, 1.0};
+  expect_within_reference_tolerances(run_transient(1.0,
+                                                   {"time.end=0.125", "solver.scheme=\"implicit\"",
+                                                    "time.dt=0.001", "solver.newmark_gamma=0.6"},
+                                                   Tv, "large_strain_transient_unit_implicit"),
+                                     Tv);
 }
 
 // Where the method fails, stated as a test: the same plate with point integration stops with

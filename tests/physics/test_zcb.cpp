@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <vector>
 
@@ -112,18 +113,25 @@ struct Profile {
   }
 };
 
-Profile run_case(const std::string& name, double periods) {
+// implicit_steps > 0: the implicit scheme (gamma = 0.6, beta = 0.3025) at dt = T / implicit_steps.
+Profile run_case(const std::string& name, double periods, int implicit_steps = 0) {
   const Scene probe = load_scene(test::source_path("input/zcb_" + name + ".json"));
   const double omega = 2 * kPi * probe.loads.at(0).time_function.frequency;
   const double period = 2 * kPi / omega, end = periods * period;
-  const Scene scene =
-      load_scene(test::source_path("input/zcb_" + name + ".json"),
-                 {"time.end=" + std::to_string(end), "output.probes=null", "output.vtu=false"});
+  std::vector<std::string> overrides = {"time.end=" + std::to_string(end), "output.probes=null",
+                                        "output.vtu=false"};
+  if (implicit_steps > 0) {
+    char dt[64];
+    std::snprintf(dt, sizeof dt, "time.dt=%.17g", period / implicit_steps);
+    overrides.insert(overrides.end(),
+                     {"solver.scheme=\"implicit\"", dt, "solver.newmark_gamma=0.6"});
+  }
+  const Scene scene = load_scene(test::source_path("input/zcb_" + name + ".json"), overrides);
   HarmonicFit fit(omega, end - 3 * period);
   const RunResult r =
       test::run_quiet(scene, test::temp_dir(name), [&](const Model& m) { fit.add(m); });
   EXPECT_EQ(r.exit_code, 0) << r.message;
-  EXPECT_GT(fit.samples(), 1000);
+  EXPECT_GT(fit.samples(), implicit_steps > 0 ? 3 * implicit_steps - 2 : 1000);
   // Group the points by depth (the column is 1D): mean amplitude per distinct y0.
   const Model m = prepare_model(scene);
   const double H = scene.geometry.height;
@@ -178,6 +186,26 @@ TEST(ZcbDynamicConsolidation, P3UndrainedBelowTheBoundaryLayer) {
 
 TEST(ZcbDynamicConsolidation, P4NeedsFullDynamics) {
   const Profile profile = run_case("p4", 10.0);
+  EXPECT_LE(worst_error("p4", profile, 0.1), 0.05);
+  const Table& t = tables().at("p4");
+  for (std::size_t i = 0; i < t.depth.size(); ++i) {
+    if (t.depth[i] < 0.2 - 1e-12 || t.depth[i] > 0.5 + 1e-12) continue;
+    const double value = profile.at(t.depth[i]);
+    EXPECT_LT(std::abs(value - t.uw[i]), std::abs(value - t.up[i])) << "z/H = " << t.depth[i];
+  }
+}
+
+// The implicit scheme at dt = T/40 (validation/cases/32_zcb_implicit.sh sweeps dt): P2 at 182
+// explicit critical steps, where Newton meets the stiff undrained coupling (K_w = 1e10 Pa), and
+// the fast P4 at 18, where the numerical damping of gamma = 0.6 costs most (0.013 q at T/40,
+// 0.057 q at T/10).
+TEST(ZcbDynamicConsolidation, ImplicitP2AtFortyStepsAPeriod) {
+  const Profile profile = run_case("p2", 6.0, 40);
+  EXPECT_LE(worst_error("p2", profile, 0.1), 0.05);
+}
+
+TEST(ZcbDynamicConsolidation, ImplicitP4AtFortyStepsAPeriod) {
+  const Profile profile = run_case("p4", 10.0, 40);
   EXPECT_LE(worst_error("p4", profile, 0.1), 0.05);
   const Table& t = tables().at("p4");
   for (std::size_t i = 0; i < t.depth.size(); ++i) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -22,8 +23,9 @@
 namespace otm {
 namespace {
 
-Model deformed_block(SoilSpec::Model model, bool dry, PermeabilityLaw::Type law) {
+Model deformed_block(SoilSpec::Model model, bool dry, PermeabilityLaw::Type law, bool consistent) {
   Scene s = test::saturated_block(0.4, 0.3, 0.1);
+  if (consistent) s.solver.integration = SolverSpec::Integration::consistent;
   s.soil.model = model;
   s.has_water = !dry;
   s.water.permeability_law.type = law;
@@ -74,9 +76,18 @@ Eigen::VectorXd iterate(const Nodes& n, double h, int per_node) {
   return x;
 }
 
-void expect_tangent_matches_differences(
-    SoilSpec::Model model, bool dry, PermeabilityLaw::Type law = PermeabilityLaw::Type::constant) {
-  const Model m = deformed_block(model, dry, law);
+void expect_tangent_matches_differences(SoilSpec::Model model, bool dry,
+                                        PermeabilityLaw::Type law = PermeabilityLaw::Type::constant,
+                                        bool consistent = false) {
+  const Model m = deformed_block(model, dry, law, consistent);
+  if (consistent) {  // the corrections are there to be differentiated with
+    ASSERT_TRUE(m.settings.consistent_integration);
+    const auto& xi = m.state.integration.xi_x;
+    ASSERT_GT(
+        std::abs(*std::max_element(xi.begin(), xi.end(),
+                                   [](double a, double b) { return std::abs(a) < std::abs(b); })),
+        1.0);
+  }
   ASSERT_EQ(m.boundaries.loads.size(), 1u);
   ASSERT_EQ(m.boundaries.pore_pressure_boundaries.size(), dry ? 0u : 1u);
   const FrozenStep step{m.state, m.settings, m.boundaries, 2e-3, {0.6, 0.3025}};
@@ -134,6 +145,18 @@ TEST(ImplicitTangent, NeoHookeanCompactionDry) {
 
 TEST(ImplicitTangent, CauchyHenckySaturated) {
   expect_tangent_matches_differences(SoilSpec::Model::hencky_cauchy, false);
+}
+
+// Consistent integration: the forces' test gradients dF^-T (grad N_a + xi_a N_a), xi of the step
+// start (core/integration_correction.hpp).
+TEST(ImplicitTangent, HenckySaturatedConsistentIntegration) {
+  expect_tangent_matches_differences(SoilSpec::Model::hencky, false,
+                                     PermeabilityLaw::Type::constant, true);
+}
+
+TEST(ImplicitTangent, CauchyHenckySaturatedPowerLawConsistentIntegration) {
+  expect_tangent_matches_differences(SoilSpec::Model::hencky_cauchy, false,
+                                     PermeabilityLaw::Type::power_of_J, true);
 }
 
 TEST(ImplicitTangent, CauchyHenckyDry) {

@@ -691,9 +691,6 @@ TEST(SceneErrors, ImplicitSchemeRequirements) {
   json smoothing = j;
   smoothing["solver"]["pressure_smoothing"] = "nodal";
   expect_error_at(smoothing, "solver.pressure_smoothing", "no implicit tangent yet");
-  json consistent = j;
-  consistent["solver"]["integration"] = "consistent";
-  expect_error_at(consistent, "solver.integration", "no implicit tangent yet");
   json beta = j;
   beta["solver"]["newmark_gamma"] = 0.6;
   beta["solver"]["newmark_beta"] = 0.2;
