@@ -56,3 +56,22 @@ TEST(Terzaghi, ImplicitCoarseColumnMatchesSeries) {
                   "solver.scheme=\"implicit\"", "time.dt=0.02", "solver.newmark_gamma=0.6"});
   expect_matches_series(scene, "terzaghi_implicit", "Terzaghi implicit");
 }
+
+// The implicit scheme's results do not depend on the thread count: the residual and the tangent
+// are assembled in point order, UMFPACK runs on Debian's single-threaded reference BLAS, and the
+// phases it shares with the explicit loop are thread-independent already. Probes byte for byte
+// on 1 and 2 threads (the coarse column to 1 s, 50 steps, each with its reconnect).
+TEST(Terzaghi, ImplicitProbesDoNotDependOnTheThreadCount) {
+  const Scene scene =
+      load_scene(test::source_path("input/terzaghi.json"),
+                 {"geometry.width=0.05", "output.vtu=false", "time.end=1", "output.probe_every=1",
+                  "solver.scheme=\"implicit\"", "time.dt=0.02", "solver.newmark_gamma=0.6"});
+  const std::string one = test::temp_dir("terzaghi_implicit_1"),
+                    two = test::temp_dir("terzaghi_implicit_2");
+  ASSERT_EQ(test::run_quiet(scene, one, {}, 1).exit_code, 0);
+  ASSERT_EQ(test::run_quiet(scene, two, {}, 2).exit_code, 0);
+  const std::string a = test::read_text(one + "/probes.csv"),
+                    b = test::read_text(two + "/probes.csv");
+  EXPECT_GT(a.size(), 5000u);
+  EXPECT_EQ(a, b);
+}

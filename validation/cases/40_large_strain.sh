@@ -35,3 +35,21 @@ for tv in 0.05 0.1 0.2 0.5 1; do
   row "Large strain (§3.2, m_v q = 1, 8-cell plate)" "max abs(p - p_ref)/q at T_v = $tv" "$(json_get "$json" transient_pressure_error $tv)" 0.03 $((t2 - t1))
 done
 row "Large strain (§3.2, m_v q = 1, 8-cell plate)" "max abs(s - s_ref)/s_inf" "$(json_get "$json" transient_settlement_error)" 0.02 $((t2 - t1))
+# The §3.2 plate with the implicit scheme (README "Implicit scheme"): the same mesh, consistent
+# integration, gamma = 0.6, beta = 0.3025, dt = 0.5 ms.
+t3=$(date +%s)
+"$otmsoil" run "$root/input/large_strain_transient.json" \
+  --out "$results/large_strain_transient_implicit" \
+  --set geometry.spacing=0.0125 --set geometry.width=0.1 \
+  --set 'output.probes.0.point=[0.05,1]' --set 'output.probes.1.point=[0.05,0]' \
+  --set 'output.probes.2.point=[0.05,1]' --set time.end=0.125 --set output.interval=0.001 \
+  --set 'solver.scheme="implicit"' --set time.dt=0.0005 --set solver.newmark_gamma=0.6
+t4=$(date +%s)
+json=$($py "$here/large_strain.py" "$results/large_strain" "$root/input/large_strain_consolidation.json" \
+  "$results/large_strain_transient_implicit" "$root/input/large_strain_transient.json" 1 \
+  "$results/large_strain_consolidation_implicit.png")
+echo "$json"
+for tv in 0.1 0.2 0.5 1; do
+  row "Large strain implicit (§3.2, m_v q = 1, 8-cell plate)" "max abs(p - p_ref)/q at T_v = $tv" "$(json_get "$json" transient_pressure_error $tv)" 0.03 $((t4 - t3))
+done
+row "Large strain implicit (§3.2, m_v q = 1, 8-cell plate)" "max abs(s - s_ref)/s_inf" "$(json_get "$json" transient_settlement_error)" 0.02 $((t4 - t3))
