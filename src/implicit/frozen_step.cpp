@@ -57,6 +57,19 @@ NodeMotion node_motion(const FrozenStep& s, const Eigen::VectorXd& x, int per_no
   return m;
 }
 
+// Quasi-static: no accelerations, no relative water velocity.
+NodeMotion at_rest(std::size_t count) {
+  NodeMotion m;
+  m.au.assign(count, {0.0, 0.0});
+  m.aw.assign(count, {0.0, 0.0});
+  m.wdot.assign(count, {0.0, 0.0});
+  return m;
+}
+
+NodeMotion motion_of(const FrozenStep& s, const Eigen::VectorXd& x, int per_node) {
+  return s.mode == FrozenMode::dynamic ? node_motion(s, x, per_node) : at_rest(s.start.nodes.count);
+}
+
 // A material point at the iterate.
 struct PointIterate {
   Tensor2 dF, dF_inv;
@@ -113,7 +126,8 @@ PointIterate evaluate(const FrozenStep& s, std::size_t p, const Eigen::VectorXd&
   r.Q = storage_modulus(r.n, set.water_bulk_modulus, set.grain_bulk_modulus);
   r.dQ_dn = -r.Q * r.Q * (1.0 / set.water_bulk_modulus - 1.0 / set.grain_bulk_modulus);
   r.log_change = std::log(r.J_d) + div_w;
-  r.p = pt.pore_pressure[p] - r.Q * r.log_change;
+  r.p = s.mode == FrozenMode::drained ? pt.pore_pressure[p]
+                                      : pt.pore_pressure[p] - r.Q * r.log_change;
   r.k = hydraulic_conductivity(set.permeability_law, set.permeability0, pt.porosity0[p], J);
   r.dk_dJd = pt.J[p] * hydraulic_conductivity_derivative(set.permeability_law, set.permeability0,
                                                          pt.porosity0[p], J);
@@ -150,12 +164,17 @@ int dofs_per_node(const Settings& settings) {
   return settings.dry ? 2 : 4;
 }
 
+int dofs_per_node(const FrozenStep& step) {
+  return step.mode == FrozenMode::dynamic ? dofs_per_node(step.settings) : 2;
+}
+
 void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::VectorXd& R) {
-  const int per = dofs_per_node(s.settings);
+  const int per = dofs_per_node(s);
   const bool wet = per == 4;
   const ShapeTable& t = s.start.shape;
   R.setZero(x.size());
-  const NodeMotion motion = node_motion(s, x, per);
+  if (s.fixed_force) R -= *s.fixed_force;
+  const NodeMotion motion = motion_of(s, x, per);
   const Vec2 g = effective_gravity(s);
   for (std::size_t p = 0; p < s.start.points.count; ++p) {
     const PointIterate r = evaluate(s, p, x, per);
@@ -206,10 +225,12 @@ void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::Vecto
 void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
                     std::vector<Eigen::Triplet<double>>& K) {
   K.clear();
-  const int per = dofs_per_node(s.settings);
-  const bool wet = per == 4;
+  const int per = dofs_per_node(s);
+  const bool wet = per == 4;           // w solved
+  const bool water = !s.settings.dry;  // p and the water's mass
+  const bool dynamic = s.mode == FrozenMode::dynamic;
   const ShapeTable& t = s.start.shape;
-  const NodeMotion motion = node_motion(s, x, per);
+  const NodeMotion motion = motion_of(s, x, per);
   const Kinematics kin = kinematics(s);
   const Vec2 g = effective_gravity(s);
   const double rho_w = s.settings.water_density;
@@ -222,16 +243,16 @@ void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
     const int first = t.offset[p], count = t.offset[p + 1] - first;
     // d(point quantity) / d J_d, times dJ_d/d(du_b,k) = J_d h_b,k below.
     double dmass = 0.0, dmass_w = 0.0, dmass_n = 0.0, ddrag = 0.0, dp_dJd = 0.0;
-    if (wet) {
+    if (water) {
       dmass = rho_w * r.V_n;  // (1 - n) V is constant: only the water's volume changes
       dmass_w = rho_w * r.V_n;
       dmass_n = rho_w * r.V_n * (2.0 * r.n - 1.0) / (r.n * r.n);
       ddrag = rho_w * kStandardGravity * (r.V_n / r.k - r.V * r.dk_dJd / (r.k * r.k));
       const double dn_dJd = (1.0 - r.n) / r.J_d;
-      dp_dJd = -r.dQ_dn * dn_dJd * r.log_change - r.Q / r.J_d;
+      dp_dJd = s.mode == FrozenMode::drained ? 0.0 : -r.dQ_dn * dn_dJd * r.log_change - r.Q / r.J_d;
     }
     // Inertia and drag of the point's own nodes (the Newmark diagonal).
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < count && dynamic; ++i) {
       const int a = t.node[first + i];
       const double N = t.N[first + i];
       for (int d = 0; d < 2; ++d) {
@@ -266,7 +287,7 @@ void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
           double fu[2] = {r.V0 * (dtau.xx * ha[0] + dtau.xy * ha[1] - hak * th0),
                           r.V0 * (dtau.xy * ha[0] + dtau.yy * ha[1] - hak * th1)};
           double fw[2] = {0.0, 0.0};
-          if (wet) {
+          if (water) {
             // Pressure: -d(V p h_a) = -[(dV p + V dp) h_a - V p h_a,k h_b].
             const double scalar = dV * r.p + r.V * dp;
             for (int d = 0; d < 2; ++d) {

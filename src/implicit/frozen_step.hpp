@@ -47,6 +47,14 @@ double newmark_acceleration(const NewmarkParameters& p, double dt, double increm
                             double a);
 double newmark_velocity(const NewmarkParameters& p, double dt, double a_next, double v, double a);
 
+// What a step solves. dynamic: the u-w step above. drained and undrained: quasi-static, without
+// inertia and drag, u alone (2 dofs per node, dof 2a + d, also in a saturated scene); the
+// residual is the total-stress equilibrium R_u,a = sum_p (V_0 tau - V p I) h_a - N m g_e -
+// tractions_a, with the mixture mass m at the iterate. drained: p = p_n held (the porosity
+// still follows J); undrained: w = 0, so p = p_n - Q(n) ln J_d with its dQ/dn and dV terms in
+// the tangent. Newmark is not used; t_next still sets the loads' time functions.
+enum class FrozenMode { dynamic, drained, undrained };
+
 // One step from the state at its start to t_next = state.time + dt.
 struct FrozenStep {
   const State& start;
@@ -54,10 +62,16 @@ struct FrozenStep {
   const Boundaries& boundaries;
   double dt;
   NewmarkParameters newmark;
+  FrozenMode mode = FrozenMode::dynamic;
+  // A constant nodal force, sized as x, added to the external ones (R -= fixed_force); the
+  // static gravity solve (solver/static_gravity.hpp) ramps its out-of-balance force with it.
+  const Eigen::VectorXd* fixed_force = nullptr;
 };
 
 // 4 (u and w), or 2 in a dry scene.
 int dofs_per_node(const Settings& settings);
+// The step's: dofs_per_node(settings) when dynamic, 2 when quasi-static.
+int dofs_per_node(const FrozenStep& step);
 
 // R at the increments x (sized dofs_per_node * nodes).
 void frozen_residual(const FrozenStep& step, const Eigen::VectorXd& x, Eigen::VectorXd& R);

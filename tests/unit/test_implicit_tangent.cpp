@@ -6,7 +6,13 @@
 // terms count); the iterate's
 // increments of 1-3% of h shear and stretch and vary from node to node, in u and in w. For
 // every elastic model, dry and saturated, and each permeability law; the log strain's
-// derivative alone too.
+// derivative alone too. The quasi-static modes (u alone, no inertia) for every elastic model,
+// saturated: drained (p held) and undrained (p = p_n - Q ln J_d); there the pore pressure is
+// 30 MPa, so that the pressure's dV and geometric terms (V p h h, against the largest entry V Q
+// h h of the undrained case) stand out by more than two decades, and gravity 1000 g, so that
+// the water mass's dependence on V (m g, against the skeleton's stiffness) does too. Dropping the
+// dV p term, the dp term or its dQ/dn part of the undrained pressure, or the mass's dV term,
+// fails the check.
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCore>
@@ -22,13 +28,14 @@
 namespace otm {
 namespace {
 
-Model deformed_block(SoilSpec::Model model, bool dry, PermeabilityLaw::Type law) {
+Model deformed_block(SoilSpec::Model model, bool dry, PermeabilityLaw::Type law,
+                     double pore_pressure, double gravity) {
   Scene s = test::saturated_block(0.4, 0.3, 0.1);
   s.soil.model = model;
   s.has_water = !dry;
   s.water.permeability_law.type = law;
   s.water.permeability_law.exponent = 3.0;
-  s.gravity = {0.0, -9.81};
+  s.gravity = {0.0, -gravity};
   BaseAccelerationSpec base;
   base.amplitude = 0.7;
   s.base_acceleration = base;
@@ -47,7 +54,7 @@ Model deformed_block(SoilSpec::Model model, bool dry, PermeabilityLaw::Type law)
     p.porosity[i] = 1.0 - (1.0 - p.porosity0[i]) / p.J[i];
     const SymTensor b = left_cauchy_green(Fn);
     p.be_xx[i] = b.xx, p.be_yy[i] = b.yy, p.be_xy[i] = b.xy, p.be_zz[i] = 0.97;
-    p.pore_pressure[i] = dry ? 0.0 : 1.5e5 + 1e4 * p.x[i];
+    p.pore_pressure[i] = dry ? 0.0 : pore_pressure + pore_pressure / 15.0 * p.x[i];
   }
   Nodes& n = m.state.nodes;
   for (std::size_t a = 0; a < n.count; ++a) {
@@ -74,13 +81,16 @@ Eigen::VectorXd iterate(const Nodes& n, double h, int per_node) {
   return x;
 }
 
-void expect_tangent_matches_differences(
-    SoilSpec::Model model, bool dry, PermeabilityLaw::Type law = PermeabilityLaw::Type::constant) {
-  const Model m = deformed_block(model, dry, law);
+void expect_tangent_matches_differences(SoilSpec::Model model, bool dry,
+                                        PermeabilityLaw::Type law = PermeabilityLaw::Type::constant,
+                                        FrozenMode mode = FrozenMode::dynamic) {
+  const bool dynamic = mode == FrozenMode::dynamic;
+  const Model m = deformed_block(model, dry, law, dynamic ? 1.5e5 : 3e7, dynamic ? 9.81 : 9.81e3);
   ASSERT_EQ(m.boundaries.loads.size(), 1u);
   ASSERT_EQ(m.boundaries.pore_pressure_boundaries.size(), dry ? 0u : 1u);
-  const FrozenStep step{m.state, m.settings, m.boundaries, 2e-3, {0.6, 0.3025}};
-  const int per = dofs_per_node(m.settings);
+  const FrozenStep step{m.state, m.settings, m.boundaries, 2e-3, {0.6, 0.3025}, mode};
+  const int per = dofs_per_node(step);
+  ASSERT_EQ(per, dynamic ? dofs_per_node(m.settings) : 2);
   const double h = m.settings.lme.spacing;
   Eigen::VectorXd x = iterate(m.state.nodes, h, per);
   std::vector<Eigen::Triplet<double>> triplets;
@@ -138,6 +148,38 @@ TEST(ImplicitTangent, CauchyHenckySaturated) {
 
 TEST(ImplicitTangent, CauchyHenckyDry) {
   expect_tangent_matches_differences(SoilSpec::Model::hencky_cauchy, true);
+}
+
+void expect_quasi_static_tangent_matches_differences(SoilSpec::Model model, FrozenMode mode) {
+  expect_tangent_matches_differences(model, false, PermeabilityLaw::Type::constant, mode);
+}
+
+TEST(ImplicitTangent, HenckyDrainedQuasiStatic) {
+  expect_quasi_static_tangent_matches_differences(SoilSpec::Model::hencky, FrozenMode::drained);
+}
+
+TEST(ImplicitTangent, HenckyUndrainedQuasiStatic) {
+  expect_quasi_static_tangent_matches_differences(SoilSpec::Model::hencky, FrozenMode::undrained);
+}
+
+TEST(ImplicitTangent, NeoHookeanCompactionDrainedQuasiStatic) {
+  expect_quasi_static_tangent_matches_differences(SoilSpec::Model::neo_hookean_compaction,
+                                                  FrozenMode::drained);
+}
+
+TEST(ImplicitTangent, NeoHookeanCompactionUndrainedQuasiStatic) {
+  expect_quasi_static_tangent_matches_differences(SoilSpec::Model::neo_hookean_compaction,
+                                                  FrozenMode::undrained);
+}
+
+TEST(ImplicitTangent, CauchyHenckyDrainedQuasiStatic) {
+  expect_quasi_static_tangent_matches_differences(SoilSpec::Model::hencky_cauchy,
+                                                  FrozenMode::drained);
+}
+
+TEST(ImplicitTangent, CauchyHenckyUndrainedQuasiStatic) {
+  expect_quasi_static_tangent_matches_differences(SoilSpec::Model::hencky_cauchy,
+                                                  FrozenMode::undrained);
 }
 
 // d ln(b)[db] / 2 against central differences of ln(b) / 2, with distinct and with nearly equal
