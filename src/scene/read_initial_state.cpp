@@ -4,7 +4,8 @@
 namespace otm::scene_reader {
 
 // "initial_state": {"type": "geostatic", ...} (reference §5). Needs a state-based soil model
-// and vertical gravity, and excludes "initial".
+// and vertical gravity, and excludes "initial". settling.method "static" needs a soil model with
+// an implicit tangent (the keys it cannot use with other blocks are checked in scene.cpp).
 GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s, bool has_initial) {
   enum class Type { geostatic };
   static const EnumTable<Type> kTypes = {{"geostatic", Type::geostatic}};
@@ -33,18 +34,42 @@ GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s,
   g.K0 = o.optional_number("K0");
   if (g.K0) check_positive(*g.K0, o.at("K0"));
   const Loc sloc = o.at("settling");
-  Obj settling(o.get("settling"), sloc,
-               {"mass_damping", "velocity_tolerance", "min_time", "max_time"});
-  g.settling_damping = settling.positive("mass_damping");
-  g.velocity_tolerance = settling.positive_or("velocity_tolerance", g.velocity_tolerance);
-  g.min_time = settling.optional_number("min_time");
-  if (g.min_time) check_positive(*g.min_time, settling.at("min_time"));
-  g.max_time = settling.positive("max_time");
-  if (g.min_time && *g.min_time > g.max_time)
-    settling.at("min_time")
-        .fail(fmt(*g.min_time) +
-              " is out of range; allowed min_time <= max_time = " + fmt(g.max_time));
-  settling.finish();
+  const json& sj = o.get("settling");
+  if (!sj.is_object()) not_an_object(sj, sloc);
+  using M = GeostaticSpec::Settling;
+  static const EnumTable<M> kMethods = {{"damped", M::damped}, {"static", M::static_}};
+  const auto method_value = sj.find("method");
+  if (method_value != sj.end() && !method_value->is_null())
+    g.method = to_enum(*method_value, sloc / "method", kMethods);
+  if (g.method == M::static_) {
+    Obj settling(sj, sloc, {"method", "load_steps"}, "for method \"static\"");
+    const json& method = settling.get("method");
+    if (s.soil.model == SoilSpec::Model::drucker_prager)
+      settling.at("method").fail(
+          method,
+          "needs the soil model's implicit tangent; soil.model \"drucker_prager\" has none yet; "
+          "allowed method \"damped\" with drucker_prager, \"static\" with hencky");
+    const long steps = settling.optional_integer("load_steps", 1).value_or(g.load_steps);
+    if (steps > 10000)
+      settling.at("load_steps")
+          .fail(std::to_string(steps) + " is out of range; allowed 1 <= load_steps <= 10000");
+    g.load_steps = static_cast<int>(steps);
+    settling.finish();
+  } else {
+    Obj settling(sj, sloc, {"method", "mass_damping", "velocity_tolerance", "min_time", "max_time"},
+                 "for method \"damped\"");
+    settling.find("method");
+    g.settling_damping = settling.positive("mass_damping");
+    g.velocity_tolerance = settling.positive_or("velocity_tolerance", g.velocity_tolerance);
+    g.min_time = settling.optional_number("min_time");
+    if (g.min_time) check_positive(*g.min_time, settling.at("min_time"));
+    g.max_time = settling.positive("max_time");
+    if (g.min_time && *g.min_time > g.max_time)
+      settling.at("min_time")
+          .fail(fmt(*g.min_time) +
+                " is out of range; allowed min_time <= max_time = " + fmt(g.max_time));
+    settling.finish();
+  }
   o.finish();
   return g;
 }

@@ -75,6 +75,18 @@ void check_implicit(const Scene& s, const Obj& root) {
           .fail("absorbing boundaries are not modelled" + why + "; allowed false");
 }
 
+// What the static gravity solve of the geostatic stage (its frozen-step residual) does not
+// model is refused, naming the key.
+void check_static_settling(const Scene& s, const Obj& root) {
+  if (!s.geostatic || s.geostatic->method != GeostaticSpec::Settling::static_) return;
+  const std::string why = " with initial_state.settling.method = \"static\"";
+  if (s.solver.integration == SolverSpec::Integration::consistent)
+    (root.at("solver") / "integration")
+        .fail("\"consistent\" has no implicit tangent yet" + why + "; allowed \"point\"");
+  if (!s.tied.empty())
+    root.at("tied").fail("tied boundaries are not modelled" + why + "; allowed none");
+}
+
 Scene build_scene(const json& root, const std::string& file) {
   Obj o(root, Loc(file, "", ""),
         {"geometry", "soil", "water", "gravity", "base_acceleration", "initial", "initial_state",
@@ -118,6 +130,7 @@ Scene build_scene(const json& root, const std::string& file) {
   s.output = parse_output(o.find("output"), o.at("output"), body, s.time.end);
   o.finish();
   if (s.solver.scheme == SolverSpec::Scheme::implicit) check_implicit(s, o);
+  check_static_settling(s, o);
   check_derived(s);
   return s;
 }

@@ -168,8 +168,13 @@ struct SolverSpec {
 
 // Geostatic initial stage (reference §5, "Decision: the initial state").
 struct GeostaticSpec {
-  double water_table = 0.0;          // elevation y of the water table [m]
-  std::optional<double> K0;          // lateral earth pressure coefficient; default from the soil
+  // How the K0 state is brought to equilibrium under gravity: damped explicit settling, or the
+  // static drained solve with Newton in load steps (implicit/static_gravity.hpp).
+  enum class Settling { damped, static_ };
+  double water_table = 0.0;  // elevation y of the water table [m]
+  std::optional<double> K0;  // lateral earth pressure coefficient; default from the soil
+  Settling method = Settling::damped;
+  int load_steps = 1;                // static: the out-of-balance force in this many steps
   double settling_damping = 0.0;     // alpha of the drained settling stage [1/s]
   double velocity_tolerance = 1e-3;  // settled when max |v| < this [m/s]
   std::optional<double> min_time;    // settle at least this long [s]; default see README

@@ -1,10 +1,13 @@
 #include "solver/geostatic.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
+#include "implicit/static_gravity.hpp"
 #include "physics/mixture.hpp"
 #include "solver/critical_dt.hpp"
 #include "solver/explicit_step.hpp"
@@ -25,6 +28,37 @@ double max_node_speed(const Nodes& n) {
 
 double gravity_magnitude(const Scene& scene) {
   return -scene.gravity[1];
+}
+
+// Runs `body` on a model of the settling stage's own boundaries and settings: fluid off (w
+// held), loads, base shaking and prescribed velocities off (those components held fixed), pore
+// pressure held, gravity only, mass damping on. The model's state and scratch move into the
+// stage and back, also when `body` throws.
+template <class Body>
+void in_settling_stage(Model& m, const GeostaticSpec& spec, Body body) {
+  const Nodes& n = m.state.nodes;
+  Boundaries boundaries = m.boundaries;
+  for (int d = 0; d < 4; ++d) {
+    for (std::size_t a = 0; a < n.count; ++a) {
+      if (d >= kWx) boundaries.constraint[d][a] = Constraint::prescribed;
+      boundaries.prescribed_index[d][a] = -1;
+    }
+  }
+  boundaries.loads.clear();
+  boundaries.base_acceleration.reset();
+  Settings settings = m.settings;
+  settings.mass_damping = spec.settling_damping;
+  settings.hold_pore_pressure = true;
+  Model stage{std::move(m.state), std::move(boundaries), std::move(settings), std::move(m.scratch)};
+  struct Restore {
+    Model& owner;
+    Model& stage;
+    ~Restore() {
+      owner.state = std::move(stage.state);
+      owner.scratch = std::move(stage.scratch);
+    }
+  } restore{m, stage};
+  body(stage);
 }
 
 }  // namespace
@@ -119,59 +153,38 @@ GeostaticSummary settle(Model& m, const Scene& scene, bool progress) {
   summary.min_time = spec.min_time ? *spec.min_time
                                    : std::min(spec.max_time, 2.0 * (y_max - y_min) / drained_speed);
 
-  // The settling runs on boundaries and settings of its own: fluid off (w held), loads, base
-  // shaking and prescribed velocities off, pore pressure held, gravity only, mass damping on.
-  // The model's state and scratch move into the stage and back, also when a step throws.
-  Boundaries boundaries = m.boundaries;
-  for (int d = 0; d < 4; ++d) {
-    for (std::size_t a = 0; a < n.count; ++a) {
-      if (d >= kWx) boundaries.constraint[d][a] = Constraint::prescribed;
-      boundaries.prescribed_index[d][a] = -1;
+  const double wall_start = omp_get_wtime();
+  in_settling_stage(m, spec, [&](Model& stage) {
+    const Nodes& settling_nodes = stage.state.nodes;
+    initialise(stage);
+    CriticalTimeStep critical;
+    critical.estimate(stage, kPowerIterations);
+    auto choose_dt = [&] {
+      return scene.time.dt ? *scene.time.dt : scene.time.cfl * critical.last();
+    };
+    double dt = choose_dt();
+    PhaseSeconds seconds{};
+    const State& state = stage.state;
+    bool finite = accelerations(stage, state.time, dt);
+    while (finite && state.time < spec.max_time * (1.0 - 1e-12)) {
+      if (state.step > 0 && state.step % scene.time.critical_dt_every == 0) {
+        critical.estimate(stage, kUpdatePowerIterations);
+        dt = choose_dt();
+      }
+      finite = explicit_step(stage, std::min(dt, spec.max_time - state.time), seconds);
+      summary.max_velocity = max_node_speed(settling_nodes);
+      if (!std::isfinite(summary.max_velocity)) finite = false;
+      if (state.time >= summary.min_time && summary.max_velocity < spec.velocity_tolerance) {
+        summary.converged = true;
+        break;
+      }
     }
-  }
-  boundaries.loads.clear();
-  boundaries.base_acceleration.reset();
-  Settings settings = m.settings;
-  settings.mass_damping = spec.settling_damping;
-  settings.hold_pore_pressure = true;
-  Model stage{std::move(m.state), std::move(boundaries), std::move(settings), std::move(m.scratch)};
-  struct Restore {
-    Model& owner;
-    Model& stage;
-    ~Restore() {
-      owner.state = std::move(stage.state);
-      owner.scratch = std::move(stage.scratch);
-    }
-  } restore{m, stage};
-  const Nodes& settling_nodes = stage.state.nodes;
-
-  initialise(stage);
-  CriticalTimeStep critical;
-  critical.estimate(stage, kPowerIterations);
-  auto choose_dt = [&] {
-    return scene.time.dt ? *scene.time.dt : scene.time.cfl * critical.last();
-  };
-  double dt = choose_dt();
-  PhaseSeconds seconds{};
-  const State& state = stage.state;
-  bool finite = accelerations(stage, state.time, dt);
-  while (finite && state.time < spec.max_time * (1.0 - 1e-12)) {
-    if (state.step > 0 && state.step % scene.time.critical_dt_every == 0) {
-      critical.estimate(stage, kUpdatePowerIterations);
-      dt = choose_dt();
-    }
-    finite = explicit_step(stage, std::min(dt, spec.max_time - state.time), seconds);
-    summary.max_velocity = max_node_speed(settling_nodes);
-    if (!std::isfinite(summary.max_velocity)) finite = false;
-    if (state.time >= summary.min_time && summary.max_velocity < spec.velocity_tolerance) {
-      summary.converged = true;
-      break;
-    }
-  }
-  summary.finite = finite;
-  summary.settling_steps = state.step;
-  summary.settling_time = state.time;
-  summary.dt = dt;
+    summary.finite = finite;
+    summary.settling_steps = state.step;
+    summary.settling_time = state.time;
+    summary.dt = dt;
+  });
+  summary.wall_seconds = omp_get_wtime() - wall_start;
   if (progress) {
     std::fprintf(stderr,
                  "otmsoil: geostatic settling %s after %ld steps, t = %.4g s (minimum %.4g s), "
@@ -179,6 +192,41 @@ GeostaticSummary settle(Model& m, const Scene& scene, bool progress) {
                  summary.converged ? "converged" : "NOT converged", summary.settling_steps,
                  summary.settling_time, summary.min_time, summary.max_velocity,
                  spec.velocity_tolerance);
+  }
+  return summary;
+}
+
+GeostaticSummary settle_static(Model& m, const Scene& scene, bool progress) {
+  const GeostaticSpec& spec = *scene.geostatic;
+  GeostaticSummary summary;
+  summary.method = GeostaticSpec::Settling::static_;
+  summary.K0 = geostatic_K0(scene);
+  summary.water_table = spec.water_table;
+  StaticGravitySettings settings;
+  settings.load_steps = spec.load_steps;
+  settings.newton.residual_tolerance = scene.solver.newton_tolerance;
+  settings.newton.increment_tolerance = scene.solver.newton_increment_tolerance;
+  settings.newton.max_iterations = scene.solver.newton_max_iterations;
+  settings.progress = progress;
+  const double wall_start = omp_get_wtime();
+  in_settling_stage(m, spec, [&](Model& stage) {
+    initialise(stage);
+    const StaticGravityReport r = solve_static_gravity(stage, settings);
+    summary.load_steps = r.load_steps;
+    summary.load_step_retries = r.retries;
+    summary.equilibrium_passes = r.equilibrium_passes;
+    summary.newton_iterations = r.newton_iterations;
+    summary.equilibrium_residual = r.residual;
+    summary.settling_steps = r.load_steps + r.equilibrium_passes;
+  });
+  summary.wall_seconds = omp_get_wtime() - wall_start;
+  summary.converged = true;
+  if (progress) {
+    std::fprintf(stderr,
+                 "otmsoil: geostatic static gravity solve converged: %d load steps (%d retried), "
+                 "%d equilibrium passes, %ld Newton iterations, |R| / |W| = %.3e, %.3g s\n",
+                 summary.load_steps, summary.load_step_retries, summary.equilibrium_passes,
+                 summary.newton_iterations, summary.equilibrium_residual, summary.wall_seconds);
   }
   return summary;
 }
@@ -229,7 +277,9 @@ GeostaticSummary run_geostatic_stage(Model& m, const Scene& scene, const Discret
                  "hydrostatic p0 at %zu points\n",
                  scene.geostatic->water_table, geostatic_K0(scene), m.state.points.count);
   }
-  GeostaticSummary summary = settle(m, scene, progress);
+  GeostaticSummary summary = scene.geostatic->method == GeostaticSpec::Settling::static_
+                                 ? settle_static(m, scene, progress)
+                                 : settle(m, scene, progress);
   if (summary.converged) reset_to_settled(m, scene);
   return summary;
 }

@@ -13,6 +13,7 @@
 namespace otm {
 
 struct GeostaticSummary {
+  GeostaticSpec::Settling method = GeostaticSpec::Settling::damped;
   double K0 = 0.0;
   double water_table = 0.0;  // [m]
   double min_time = 0.0;     // settling time required before the velocity test [s]
@@ -22,6 +23,12 @@ struct GeostaticSummary {
   double dt = 0.0;             // last settling step [s]
   bool converged = false;      // max |v| < velocity_tolerance reached within max_time
   bool finite = true;          // false: non-finite values during settling
+  double wall_seconds = 0.0;   // of the settling or the static solve
+  // method static (implicit/static_gravity.hpp): load steps taken (halved ones included), those
+  // retried, equilibrium passes, Newton iterations, |R| / |W| at the end.
+  int load_steps = 0, load_step_retries = 0, equilibrium_passes = 0;
+  long newton_iterations = 0;
+  double equilibrium_residual = 0.0;
 };
 
 // K0 of the scene: given, else 1 - sin(phi) for Drucker-Prager and nu / (1 - nu) otherwise.
@@ -50,12 +57,18 @@ void apply_k0_state(Model& m, const Scene& scene, const TopSurface& surface);
 // gravity on, mass damping on; steps until max |v| < tolerance after min_time (or max_time).
 GeostaticSummary settle(Model& m, const Scene& scene, bool progress);
 
+// The static alternative (settling.method = "static"): on the same boundaries, the drained
+// quasi-static equilibrium under gravity with Newton in settling.load_steps load steps
+// (implicit/static_gravity.hpp; the solver block's newton_* keys). Throws Unstable (exit 3) if
+// a load step fails at its floor.
+GeostaticSummary settle_static(Model& m, const Scene& scene, bool progress);
+
 // Reference configuration := current one: u, w, velocities, accelerations zero; x0, volume0,
 // F = I, J = 1, porosity0; p = p0 at the settled positions; sigma' kept (b^e re-derived from
 // it so that tau = sigma' with J = 1), cohesion and plastic strain kept; time and step zero.
 void reset_to_settled(Model& m, const Scene& scene);
 
-// The whole stage: apply_k0_state, settle, reset_to_settled (if converged).
+// The whole stage: apply_k0_state, settle or settle_static, reset_to_settled (if converged).
 GeostaticSummary run_geostatic_stage(Model& m, const Scene& scene, const Discretisation& mesh,
                                      bool progress);
 

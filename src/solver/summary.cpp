@@ -73,15 +73,24 @@ void write_summary(const std::string& dir, const RunRecord& r) {
                          {"balance_error_level", e.level_error()}};
   }
   if (const auto& g = r.geostatic) {
-    summary["initial_state"] = {{"type", "geostatic"},
-                                {"water_table", g->water_table},
-                                {"K0", g->K0},
-                                {"converged", g->converged},
-                                {"settling_steps", g->settling_steps},
-                                {"settling_time", g->settling_time},
-                                {"min_time", g->min_time},
-                                {"max_velocity", g->max_velocity},
-                                {"dt", g->dt}};
+    const bool is_static = g->method == GeostaticSpec::Settling::static_;
+    nlohmann::ordered_json& state = summary["initial_state"];
+    state = {{"type", "geostatic"},           {"method", is_static ? "static" : "damped"},
+             {"water_table", g->water_table}, {"K0", g->K0},
+             {"converged", g->converged},     {"wall_seconds", g->wall_seconds}};
+    if (is_static) {
+      state["newton"] = {{"load_steps", g->load_steps},
+                         {"load_step_retries", g->load_step_retries},
+                         {"equilibrium_passes", g->equilibrium_passes},
+                         {"iterations", g->newton_iterations},
+                         {"equilibrium_residual", g->equilibrium_residual}};
+    } else {
+      state["settling_steps"] = g->settling_steps;
+      state["settling_time"] = g->settling_time;
+      state["min_time"] = g->min_time;
+      state["max_velocity"] = g->max_velocity;
+      state["dt"] = g->dt;
+    }
   }
   summary["probes"] = r.probes.summary(m);
   write_atomically(dir + "/summary.json", summary.dump(2) + "\n");

@@ -222,3 +222,142 @@ TEST(Geostatic, EnergyBalanceOfALoadedLayerCountsTheWorkOfTheInitialPorePressure
   EXPECT_LT(std::abs(residual), 0.01 * level);
   EXPECT_GT(std::abs(residual + p0_work), 0.1 * level);
 }
+
+namespace {
+
+// The settled state of the level layer (the first observer call, after the reset).
+struct Settled {
+  std::vector<double> node_x, node_y, point_x, point_y, volume, sxx, syy;
+  Checked checked;
+  json summary;
+};
+
+json hencky_level_layer(const json& settling) {
+  json j = level_layer();
+  j["soil"] = {{"model", "hencky"},
+               {"young_modulus", 50e6},
+               {"poisson_ratio", 0.3},
+               {"solid_density", 2647},
+               {"porosity", 0.322}};
+  j["initial_state"]["settling"] = settling;
+  return j;
+}
+
+Settled settle_layer(const json& settling, const std::string& name) {
+  const Scene scene = test::scene_from(hencky_level_layer(settling), name);
+  const std::string dir = test::temp_dir(name);
+  Settled s;
+  bool first = true;
+  const RunResult r = test::run_quiet(scene, dir, [&](const Model& m) {
+    if (!first) return;
+    first = false;
+    s.node_x = m.state.nodes.x;
+    s.node_y = m.state.nodes.y;
+    s.point_x = m.state.points.x;
+    s.point_y = m.state.points.y;
+    s.volume = m.state.points.volume;
+    s.sxx = m.state.points.sxx;
+    s.syy = m.state.points.syy;
+    s.checked = check_state(m, 10.0, 10.0, 5.0, 0.5, 0.5);
+  });
+  EXPECT_EQ(r.status, "completed") << r.message;
+  s.summary = test::read_json(dir + "/summary.json")["initial_state"];
+  return s;
+}
+
+// sigma'_yy and sigma'_xx averaged over horizontal bands of height h = 0.5 m around the node
+// rows on the axis (|x - 5| <= h), as check_state reads sigma'_v.
+std::vector<std::array<double, 2>> axis_bands(const Settled& s) {
+  std::vector<std::array<double, 2>> sum(21, {0.0, 0.0});
+  std::vector<double> volume(21, 0.0);
+  for (std::size_t i = 0; i < s.syy.size(); ++i) {
+    if (std::abs(s.point_x[i] - 5.0) > 0.5) continue;
+    const auto band = static_cast<std::size_t>(std::floor(s.point_y[i] / 0.5 + 0.5));
+    sum[band][0] += s.volume[i] * s.syy[i];
+    sum[band][1] += s.volume[i] * s.sxx[i];
+    volume[band] += s.volume[i];
+  }
+  std::vector<std::array<double, 2>> bands;
+  for (std::size_t b = 0; b < sum.size(); ++b)
+    if (volume[b] > 0.0) bands.push_back({sum[b][0] / volume[b], sum[b][1] / volume[b]});
+  return bands;
+}
+
+}  // namespace
+
+// The static gravity solve (settling.method = "static", implicit/static_gravity.hpp) against
+// the damped settling on the level layer, with an elastic Hencky soil of the same E, nu and
+// densities, in 2 load steps. The damped stage stops at max |v| < v_tol (1e-5 m/s here, so that
+// the comparison is sharp), which leaves it off the equilibrium by about v_tol / omega_1 in
+// displacement (omega_1 = pi c / 2H, c = sqrt(M / rho): the layer's first drained mode) and
+// rho c v_tol in stress (the stress of a wave of that particle speed): the tolerances are
+// twice those, 7.1e-7 m and 7.5 Pa, against settled displacements of 1e-4 m (asserted above 50
+// times the tolerance). Stresses are compared as axis-band averages (single points carry the
+// checkerboard). The static state is in equilibrium to the Newton tolerance
+// (|R| / |W| <= solver.newton_tolerance = 1e-8) and its sigma'_v on the axis bands is the
+// overburden within the damped test's 3%. The wall times of both are printed.
+TEST(Geostatic, StaticGravitySolveAgreesWithDampedSettlingOnAnElasticLevelLayer) {
+  constexpr double kVelocityTolerance = 1e-5, kE = 50e6, kNu = 0.3, kH = 10.0;
+  const double M = kE * (1.0 - kNu) / ((1.0 + kNu) * (1.0 - 2.0 * kNu));
+  const double rho = mixture_density(0.322, kRhoW, 2647.0);
+  const double c = std::sqrt(M / rho), omega = M_PI * c / (2.0 * kH);
+  const double du_tolerance = 2.0 * kVelocityTolerance / omega;
+  const double stress_tolerance = 2.0 * rho * c * kVelocityTolerance;
+  const Settled damped = settle_layer(
+      {{"mass_damping", 40}, {"velocity_tolerance", kVelocityTolerance}, {"max_time", 3}},
+      "level_damped");
+  const Settled statik = settle_layer({{"method", "static"}, {"load_steps", 2}}, "level_static");
+  ASSERT_EQ(damped.node_x.size(), statik.node_x.size());
+  ASSERT_EQ(damped.syy.size(), statik.syy.size());
+  const Scene scene = test::scene_from(hencky_level_layer({{"method", "static"}}), "mesh");
+  const Discretisation mesh = discretise(scene.geometry, scene.file);
+  double du_damped = 0.0, du_static = 0.0, du = 0.0;
+  for (std::size_t a = 0; a < mesh.node_x.size(); ++a) {
+    du_damped = std::max(du_damped, std::hypot(damped.node_x[a] - mesh.node_x[a],
+                                               damped.node_y[a] - mesh.node_y[a]));
+    du_static = std::max(du_static, std::hypot(statik.node_x[a] - mesh.node_x[a],
+                                               statik.node_y[a] - mesh.node_y[a]));
+    du = std::max(
+        du, std::hypot(statik.node_x[a] - damped.node_x[a], statik.node_y[a] - damped.node_y[a]));
+  }
+  double ds_yy = 0.0, ds_xx = 0.0, sv_max = 0.0;
+  for (std::size_t i = 0; i < damped.syy.size(); ++i) {
+    ds_yy = std::max(ds_yy, std::abs(statik.syy[i] - damped.syy[i]));
+    ds_xx = std::max(ds_xx, std::abs(statik.sxx[i] - damped.sxx[i]));
+    sv_max = std::max(sv_max, -statik.syy[i]);
+  }
+  const auto bands_damped = axis_bands(damped), bands_static = axis_bands(statik);
+  ASSERT_EQ(bands_damped.size(), bands_static.size());
+  double dband_yy = 0.0, dband_xx = 0.0;
+  for (std::size_t b = 0; b < bands_static.size(); ++b) {
+    dband_yy = std::max(dband_yy, std::abs(bands_static[b][0] - bands_damped[b][0]));
+    dband_xx = std::max(dband_xx, std::abs(bands_static[b][1] - bands_damped[b][1]));
+  }
+  const json& n = statik.summary["newton"];
+  std::printf(
+      "level layer, Hencky: damped %d steps %.3f s, max |v| %.2e m/s, wall %.2f s; static %d "
+      "load steps, %d passes, %d Newton iterations, |R|/|W| %.2e, wall %.2f s\n"
+      "  max |u| damped %.3e m, static %.3e m, max |u_static - u_damped| %.3e m; max "
+      "|d sigma'_yy| %.3g Pa, |d sigma'_xx| %.3g Pa (max sigma'_v %.4g Pa); on the axis bands "
+      "%.3g Pa, %.3g Pa\n"
+      "  sigma'_v on the axis bands: damped %.4f, static %.4f (%d bands); tolerances %.3g m, %.3g "
+      "Pa\n",
+      damped.summary["settling_steps"].get<int>(), damped.summary["settling_time"].get<double>(),
+      damped.summary["max_velocity"].get<double>(), damped.summary["wall_seconds"].get<double>(),
+      n["load_steps"].get<int>(), n["equilibrium_passes"].get<int>(), n["iterations"].get<int>(),
+      n["equilibrium_residual"].get<double>(), statik.summary["wall_seconds"].get<double>(),
+      du_damped, du_static, du, ds_yy, ds_xx, sv_max, dband_yy, dband_xx,
+      damped.checked.worst_vertical, statik.checked.worst_vertical, statik.checked.bands,
+      du_tolerance, stress_tolerance);
+  EXPECT_TRUE(damped.summary["converged"].get<bool>());
+  EXPECT_GT(du_static, 50.0 * du_tolerance);  // the solve moved the layer
+  EXPECT_LE(du, du_tolerance);
+  EXPECT_LE(dband_yy, stress_tolerance);
+  EXPECT_LE(dband_xx, stress_tolerance);
+  EXPECT_EQ(statik.summary["method"], "static");
+  EXPECT_TRUE(statik.summary["converged"].get<bool>());
+  EXPECT_LE(n["equilibrium_residual"].get<double>(), 1e-8);
+  EXPECT_GE(statik.checked.bands, 18);
+  EXPECT_LE(statik.checked.worst_vertical, 0.03);
+  EXPECT_LE(statik.checked.worst_pressure, 0.01 * kRhoW * kG * 10.0);
+}

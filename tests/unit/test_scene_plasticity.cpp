@@ -1,5 +1,5 @@
 // Scene keys of the Drucker-Prager soil (reference §4.1), solver.mass_damping and the geostatic
-// initial_state block (reference §5): values, defaults and the range checks.
+// initial_state block (reference §5): values, defaults and the range checks, settling.method.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -191,4 +191,44 @@ TEST(GeostaticScene, RejectsTheTotalNeoHookeanModel) {
   expect_error_at(j, "initial_state.type", "\"geostatic\" needs a state-based soil model");
   j["soil"]["model"] = "hencky";
   EXPECT_NO_THROW(parse(j));
+}
+
+TEST(GeostaticScene, StaticSettlingMethodAndItsChecks) {
+  json j = drucker_prager_scene();
+  EXPECT_EQ(parse(j).geostatic->method, otm::GeostaticSpec::Settling::damped);
+  j["initial_state"]["settling"]["method"] = "damped";
+  EXPECT_EQ(parse(j).geostatic->method, otm::GeostaticSpec::Settling::damped);
+  j["soil"] = {{"model", "hencky"},
+               {"young_modulus", 5e7},
+               {"poisson_ratio", 0.3},
+               {"solid_density", 2647},
+               {"porosity", 0.322}};
+  j["initial_state"]["settling"] = {{"method", "static"}};
+  Scene s = parse(j);
+  EXPECT_EQ(s.geostatic->method, otm::GeostaticSpec::Settling::static_);
+  EXPECT_EQ(s.geostatic->load_steps, 1);
+  j["initial_state"]["settling"]["load_steps"] = 8;
+  EXPECT_EQ(parse(j).geostatic->load_steps, 8);
+
+  j["initial_state"]["settling"]["load_steps"] = 0;
+  expect_error_at(j, "initial_state.settling.load_steps",
+                  "0 is out of range; allowed an integer load_steps >= 1");
+  j["initial_state"]["settling"]["load_steps"] = 2.5;
+  expect_error_at(j, "initial_state.settling.load_steps", "2.5");
+  j["initial_state"]["settling"]["load_steps"] = 20000;
+  expect_error_at(j, "initial_state.settling.load_steps", "allowed 1 <= load_steps <= 10000");
+  j["initial_state"]["settling"] = {{"method", "static"}, {"mass_damping", 20}};
+  expect_error_at(j, "initial_state.settling.mass_damping",
+                  "unknown key; allowed keys for method \"static\": method, load_steps");
+  j["initial_state"]["settling"] = {{"method", "quasi"}};
+  expect_error_at(j, "initial_state.settling.method", "allowed \"damped\", \"static\"");
+  j["initial_state"]["settling"] = {{"method", "static"}};
+  j["solver"] = {{"integration", "consistent"}};
+  expect_error_at(j, "solver.integration",
+                  "with initial_state.settling.method = \"static\"; allowed \"point\"");
+  // Drucker-Prager has no implicit tangent yet.
+  j = drucker_prager_scene();
+  j["initial_state"]["settling"] = {{"method", "static"}, {"load_steps", 4}};
+  expect_error_at(j, "initial_state.settling.method",
+                  "soil.model \"drucker_prager\" has none yet; allowed method \"damped\"");
 }
