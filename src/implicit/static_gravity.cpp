@@ -124,12 +124,6 @@ StaticGravityReport solve_static_gravity(Model& m, const StaticGravitySettings& 
           r.failure + "); residual norms [N]:" + history(r));
     report.residual = free_norm(out_of_balance(m, prescribed), prescribed) / weight;
   }
-  if (settings.progress)
-    std::fprintf(stderr,
-                 "otmsoil: static gravity: %d load steps (%d retried), %d equilibrium passes, %ld "
-                 "Newton iterations, |R| / |W| = %.3e\n",
-                 report.load_steps, report.retries, report.equilibrium_passes,
-                 report.newton_iterations, report.residual);
   return report;
 }
 

@@ -361,3 +361,21 @@ TEST(Geostatic, StaticGravitySolveAgreesWithDampedSettlingOnAnElasticLevelLayer)
   EXPECT_LE(statik.checked.worst_vertical, 0.03);
   EXPECT_LE(statik.checked.worst_pressure, 0.01 * kRhoW * kG * 10.0);
 }
+
+// A load step whose Newton cannot converge (one iteration allowed, tolerance 1e-12) is halved
+// down to 1/256 of a load step; then the run stops with exit 3 and says so.
+TEST(Geostatic, StaticGravitySolveStopsWithExit3WhenALoadStepCannotConverge) {
+  json j = hencky_level_layer({{"method", "static"}, {"load_steps", 2}});
+  j["solver"] = {{"newton_max_iterations", 1}, {"newton_tolerance", 1e-12}};
+  const Scene scene = test::scene_from(j, "level_static_fails");
+  const RunResult r = test::run_quiet(scene, test::temp_dir("level_static_fails"));
+  std::printf("%s\n", r.message.c_str());
+  EXPECT_EQ(r.status, "unstable");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.message.find("geostatic static gravity solve failed at load step 1, load factor 0 "
+                           "-> 0.00195312"),
+            std::string::npos);
+  EXPECT_NE(r.message.find("the load increment is at its floor, 1/256 of a load step "
+                           "(initial_state.settling.load_steps = 2)"),
+            std::string::npos);
+}
