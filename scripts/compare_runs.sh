@@ -32,6 +32,9 @@ import json, sys
 skip = {"wall_seconds", "loop_seconds", "point_steps_per_second", "ns_per_point_step",
         "phase_seconds", "peak_memory_bytes", "threads"}
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for d in (a, b):
+    if isinstance(d.get("initial_state"), dict):
+        d["initial_state"].pop("wall_seconds", None)
 keys = [k for k in set(a) | set(b) if k not in skip and a.get(k) != b.get(k)]
 sys.exit(1 if keys else 0)
 PY

@@ -42,6 +42,8 @@ nlohmann::json comparable_summary(const fs::path& dir) {
   for (const char* key : {"wall_seconds", "loop_seconds", "point_steps_per_second",
                           "ns_per_point_step", "phase_seconds", "peak_memory_bytes", "threads"})
     s.erase(key);
+  if (s.contains("initial_state") && s["initial_state"].is_object())
+    s["initial_state"].erase("wall_seconds");
   return s;
 }
 

@@ -3,7 +3,9 @@
 // damping, reset to the settled configuration. Coarse versions: a saturated level layer with
 // the water table at its top, and a trapezoidal embankment on a layer (a Gmsh polygon) with
 // the water table at the layer top. Soil and water of the seed's embankment slide
-// (Drucker-Prager, phi = 15, psi = 5, c = 50 kPa; the K0 state is inside the cone).
+// (Drucker-Prager, phi = 15, psi = 5, c = 50 kPa; the K0 state is inside the cone). With an
+// elastic Hencky soil, the static gravity solve (settling.method = "static") against the
+// damped settling on the level layer, and its exit 3 when a load step cannot converge.
 #include <gtest/gtest.h>
 
 #include <algorithm>
