@@ -172,6 +172,21 @@ Vec2 node_position(const FrozenStep& s, const Eigen::VectorXd& x, int per_node, 
   return {s.start.nodes.x[a] + x[i], s.start.nodes.y[a] + x[i + 1]};
 }
 
+// Newmark's velocity of u at t_{n+1} of node a, and the same formula on absolute values.
+Vec2 node_velocity(const FrozenStep& s, const Eigen::VectorXd& x, int per_node, int a) {
+  const Nodes& n = s.start.nodes;
+  const Eigen::Index i = static_cast<Eigen::Index>(per_node * a);
+  return {velocity(s, acceleration(s, x[i], n.vx[a], n.ax[a]), n.vx[a], n.ax[a]),
+          velocity(s, acceleration(s, x[i + 1], n.vy[a], n.ay[a]), n.vy[a], n.ay[a])};
+}
+
+Vec2 node_velocity_size(const FrozenStep& s, const Eigen::VectorXd& x, int per_node, int a) {
+  const Nodes& n = s.start.nodes;
+  const Eigen::Index i = static_cast<Eigen::Index>(per_node * a);
+  return {velocity_size(s, acceleration_size(s, x[i], n.vx[a], n.ax[a]), n.vx[a], n.ax[a]),
+          velocity_size(s, acceleration_size(s, x[i + 1], n.vy[a], n.ay[a]), n.vy[a], n.ay[a])};
+}
+
 }  // namespace
 
 double newmark_acceleration(const NewmarkParameters& p, double dt, double increment, double v,
@@ -246,6 +261,35 @@ void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::Vecto
           const Eigen::Index i = static_cast<Eigen::Index>(per * node + d);
           R[i] -= 0.5 * length * load.traction[d] * scale;
           if (size) (*size)[i] += 0.5 * length * std::abs(load.traction[d] * scale);
+        }
+      }
+    }
+  }
+  // Lysmer-Kuhlemeyer dashpots on the mixture equation, the explicit loop's dashpot_forces: it
+  // evaluates them after moving the nodes to t_{n+1}, so on the current segment geometry (here
+  // the iterate's node positions), at the velocities of t_{n+1} (there the predicted ones, here
+  // Newmark's of the iterate). Per segment end, -L/2 (Z_n (v.n) n + Z_t (v.t) t).
+  for (const AbsorbingBoundary& bc : s.boundaries.absorbing_boundaries) {
+    for (const auto& [a, b] : bc.segments) {
+      const Vec2 xa = node_position(s, x, per, a), xb = node_position(s, x, per, b);
+      const double dx = xb[0] - xa[0], dy = xb[1] - xa[1];
+      const double length = std::hypot(dx, dy);
+      const double tx = dx / length, ty = dy / length;  // tangent; outward normal (ty, -tx)
+      for (const int node : {a, b}) {
+        const Vec2 v = node_velocity(s, x, per, node);
+        const double vn = v[0] * ty - v[1] * tx, vt = v[0] * tx + v[1] * ty;
+        const double fn = -0.5 * length * bc.normal_impedance * vn;
+        const double ft = -0.5 * length * bc.shear_impedance * vt;
+        const Eigen::Index i = static_cast<Eigen::Index>(per * node);
+        R[i] -= fn * ty + ft * tx;
+        R[i + 1] -= -fn * tx + ft * ty;
+        if (size) {
+          const Vec2 vs = node_velocity_size(s, x, per, node);
+          const double atx = std::abs(tx), aty = std::abs(ty);
+          const double fn_size = 0.5 * length * bc.normal_impedance * (vs[0] * aty + vs[1] * atx);
+          const double ft_size = 0.5 * length * bc.shear_impedance * (vs[0] * atx + vs[1] * aty);
+          (*size)[i] += fn_size * aty + ft_size * atx;
+          (*size)[i + 1] += fn_size * atx + ft_size * aty;
         }
       }
     }
@@ -382,6 +426,38 @@ void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
           add(node, d, b, 1, f * uy);
           add(node, d, a, 0, -f * ux);
           add(node, d, a, 1, -f * uy);
+        }
+      }
+    }
+  }
+  // Dashpots: with m = L n = (dy, -dx) the force on a segment end is
+  // f = -1/2 (Z_t L v + (Z_n - Z_t) (v.m) m / L); R holds -f. Its velocity derivative times
+  // dv/d(du) = gamma / (beta dt) on the node's own column, and its geometry derivative on the
+  // columns of both segment ends (dL/dx_b = the tangent t, dm/dx_b = P = [0 1; -1 0], d(v.m)/dx_b =
+  // (-v_y, v_x); minus that for x_a).
+  for (const AbsorbingBoundary& bc : s.boundaries.absorbing_boundaries) {
+    const double zn = bc.normal_impedance, zt = bc.shear_impedance, dz = zn - zt;
+    for (const auto& [a, b] : bc.segments) {
+      const Vec2 xa = node_position(s, x, per, a), xb = node_position(s, x, per, b);
+      const double m[2] = {xb[1] - xa[1], -(xb[0] - xa[0])};
+      const double length = std::hypot(m[0], m[1]);
+      const double tangent[2] = {-m[1] / length, m[0] / length};
+      constexpr double P[2][2] = {{0.0, 1.0}, {-1.0, 0.0}};
+      for (const int node : {a, b}) {
+        const Vec2 v = node_velocity(s, x, per, node);
+        const double vm = v[0] * m[0] + v[1] * m[1];
+        const double dvm[2] = {-v[1], v[0]};
+        for (int r = 0; r < 2; ++r) {
+          for (int k = 0; k < 2; ++k) {
+            const double velocity_term =
+                0.5 * ((r == k ? zt * length : 0.0) + dz * m[r] * m[k] / length);
+            add(node, r, node, k, velocity_term * kin.v_of_increment);
+            const double geometry = 0.5 * (zt * v[r] * tangent[k] +
+                                           dz * (m[r] * dvm[k] / length + vm * P[r][k] / length -
+                                                 vm * m[r] * tangent[k] / (length * length)));
+            add(node, r, b, k, geometry);
+            add(node, r, a, k, -geometry);
+          }
         }
       }
     }

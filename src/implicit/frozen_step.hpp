@@ -14,17 +14,20 @@
 // and tau from the material (b = dF b^e_n dF^T, or F = dF F_n). The lumped masses of §6.4 at
 // the iterate, m = sum N rho V, m_w = sum N rho_w V, m_n = sum N rho_w V / n, c = sum N
 // rho_w g V / k, and with g_e the gravity minus the base acceleration at t_{n+1}:
-//   R_u,a = m (a_u - g_e) + m_w a_w + sum_p (V_0 tau - V p I) h_a - tractions_a
+//   R_u,a = m (a_u - g_e) + m_w a_w + sum_p (V_0 tau - V p I) h_a - tractions_a - dashpots_a
 //   R_w,a = m_w (a_u - g_e) + m_n a_w + c wdot - sum_p V p h_a + (boundary pore pressure)_a
 // The tractions act on the segments' current lengths, the boundary pore pressures on their
-// current normals, as in the explicit loop. Rows of prescribed dofs are kept (their values are
-// the reactions). Not yet in the residual: dashpots (absorbing boundaries), tied pairs,
-// consistent integration and nodal pressure smoothing; Drucker-Prager has no tangent yet.
+// current normals, the dashpots (absorbing boundaries) on their current lengths and normals at
+// the Newmark velocities of u at t_{n+1}, as in the explicit loop. Rows of prescribed dofs are
+// kept (their values are the reactions). Tied pairs are not in R: Newton sums a pair's rows
+// (implicit/dof_map.hpp). Not yet in the residual: consistent integration and nodal pressure
+// smoothing; Drucker-Prager has no tangent yet.
 //
 // The tangent dR/dx holds the material tangent, the geometric stress terms, the Q coupling, the
 // pressure's porosity derivative dQ/dn, the masses' and the drag's dependence on V, n and k(J),
-// gravity through the masses and the boundary terms' dependence on the node positions. It is
-// checked against central differences of R in tests/unit/test_implicit_tangent.cpp.
+// gravity through the masses, the boundary terms' dependence on the node positions and the
+// dashpots' on the velocities. It is checked against central differences of R in
+// tests/unit/test_implicit_tangent.cpp.
 #pragma once
 
 #include <Eigen/Core>

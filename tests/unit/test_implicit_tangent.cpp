@@ -2,8 +2,9 @@
 // against central differences of its residual, to 1e-6 of the largest entry, at a deformed
 // state: the step start compressed and sheared (F_n, or b^e_n with b_zz != 1 for the
 // state-based model), a pore pressure of 150 kPa, moving and accelerating nodes, gravity, a
-// base acceleration, a traction and a boundary pore pressure on the top (large, so that their
-// terms count); the iterate's
+// base acceleration, a traction and a boundary pore pressure on the top, dashpots (absorbing
+// boundaries) on the bottom and the right side (all large, so that their terms count); the
+// iterate's
 // increments of 1-3% of h shear and stretch and vary from node to node, in u and in w. For
 // every elastic model, dry and saturated, and each permeability law; the log strain's
 // derivative alone too.
@@ -36,7 +37,16 @@ Model deformed_block(SoilSpec::Model model, bool dry, PermeabilityLaw::Type law)
   // entries (V Q grad N . grad N) by more than the tolerance.
   s.loads.push_back({"top", {2e8, -8e8}, TimeFunction{}});
   if (!dry) s.boundaries["top"].pore_pressure = 5e8;
+  s.boundaries["bottom"].absorbing = true;
+  s.boundaries["right"].absorbing = true;
   Model m = build_model(s, discretise(s.geometry, s.file));
+  // Impedances of a stiffer medium than the block's, the normal and the shear ones apart (their
+  // difference carries the normal's direction), so that the dashpots' velocity and geometry
+  // terms stand out against the stiffest entries.
+  for (AbsorbingBoundary& bc : m.boundaries.absorbing_boundaries) {
+    bc.normal_impedance = 3e8;
+    bc.shear_impedance = 1e8;
+  }
   initialise(m);
   Points& p = m.state.points;
   const Tensor2 Fn{0.92, 0.18, -0.05, 0.81};  // compressed (J = 0.754) and sheared
@@ -79,6 +89,7 @@ void expect_tangent_matches_differences(
   const Model m = deformed_block(model, dry, law);
   ASSERT_EQ(m.boundaries.loads.size(), 1u);
   ASSERT_EQ(m.boundaries.pore_pressure_boundaries.size(), dry ? 0u : 1u);
+  ASSERT_EQ(m.boundaries.absorbing_boundaries.size(), 2u);
   const FrozenStep step{m.state, m.settings, m.boundaries, 2e-3, {0.6, 0.3025}};
   const int per = dofs_per_node(m.settings);
   const double h = m.settings.lme.spacing;
