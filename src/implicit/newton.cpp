@@ -4,13 +4,16 @@
 #include <cmath>
 #include <limits>
 
+#include "implicit/dof_map.hpp"
+
 namespace otm {
 
 namespace {
 
-double free_norm(const Eigen::VectorXd& R, const std::vector<Eigen::Index>& free) {
+// The Euclidean norm, summed in order (one result for any vectorisation).
+double ordered_norm(const Eigen::VectorXd& v) {
   double sum = 0.0;
-  for (const Eigen::Index i : free) sum += R[i] * R[i];
+  for (Eigen::Index k = 0; k < v.size(); ++k) sum += v[k] * v[k];
   return std::sqrt(sum);
 }
 
@@ -28,19 +31,22 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
                                Eigen::VectorXd& x, LinearSolver& solver,
                                const NewtonSettings& settings, NewtonWorkspace& workspace) {
   NewtonReport report;
-  std::vector<Eigen::Index> free;
-  std::vector<Eigen::Index> free_index(static_cast<std::size_t>(x.size()), -1);
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    if (prescribed[static_cast<std::size_t>(i)]) continue;
-    free_index[static_cast<std::size_t>(i)] = static_cast<Eigen::Index>(free.size());
-    free.push_back(i);
-  }
-  const auto nf = static_cast<Eigen::Index>(free.size());
-  Eigen::VectorXd R, trial_R, size, trial_size;
-  frozen_residual(step, x, R, &size);
-  double norm = free_norm(R, free);
+  const DofMap map =
+      make_dof_map(prescribed, step.boundaries.tied_pairs, dofs_per_node(step.settings));
+  tie(map, x);
+  const Eigen::Index nf = map.size();
+  Eigen::VectorXd R, trial_R, size, trial_size, Rr, size_r;
+  const auto evaluate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& r, Eigen::VectorXd& sz,
+                            double& norm, double& scale) {
+    frozen_residual(step, at, r, &sz);
+    reduce(map, r, Rr);
+    reduce(map, sz, size_r);
+    norm = ordered_norm(Rr);
+    scale = ordered_norm(size_r);
+  };
+  double norm = 0.0;
+  evaluate(x, R, size, norm, report.force_scale);
   report.residual_norms.push_back(norm);
-  report.force_scale = free_norm(size, free);
   const double resolution = coordinate_resolution(step.start.nodes);
   const auto small = [&](double residual, double scale) {
     return residual <= settings.residual_tolerance * scale || residual <= settings.residual_floor;
@@ -59,9 +65,9 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
     }
     frozen_tangent(step, x, all);
     kept.clear();
-    for (const auto& t : all) {
-      const Eigen::Index r = free_index[static_cast<std::size_t>(t.row())];
-      const Eigen::Index c = free_index[static_cast<std::size_t>(t.col())];
+    for (const auto& t : all) {  // T^T K T: a tied pair's entries sum in setFromTriplets
+      const Eigen::Index r = map.unknown[static_cast<std::size_t>(t.row())];
+      const Eigen::Index c = map.unknown[static_cast<std::size_t>(t.col())];
       if (r >= 0 && c >= 0) kept.emplace_back(r, c, t.value());
     }
     K.setFromTriplets(kept.begin(), kept.end());
@@ -70,23 +76,25 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
       report.failure = "singular tangent";
       return report;
     }
-    Eigen::VectorXd rhs(nf);
-    for (Eigen::Index k = 0; k < nf; ++k) rhs[k] = -R[free[static_cast<std::size_t>(k)]];
+    const Eigen::VectorXd rhs = -Rr;
     const Eigen::VectorXd dx = solver.solve(rhs);
     double alpha = 1.0;
     Eigen::VectorXd trial = x;
     for (int cut = 0;; ++cut) {
-      for (Eigen::Index k = 0; k < nf; ++k)
-        trial[free[static_cast<std::size_t>(k)]] =
-            x[free[static_cast<std::size_t>(k)]] + alpha * dx[k];
-      frozen_residual(step, trial, trial_R, &trial_size);
-      const double trial_norm = free_norm(trial_R, free);
+      // Tied dofs start equal and get the same correction: they stay equal.
+      for (std::size_t i = 0; i < map.unknown.size(); ++i) {
+        const Eigen::Index k = map.unknown[i];
+        const Eigen::Index dof = static_cast<Eigen::Index>(i);
+        if (k >= 0) trial[dof] = x[dof] + alpha * dx[k];
+      }
+      double trial_norm = 0.0, trial_scale = 0.0;
+      evaluate(trial, trial_R, trial_size, trial_norm, trial_scale);
       if ((std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm) || cut == 10) {
         x = trial;
         R.swap(trial_R);
         size.swap(trial_size);
         norm = trial_norm;
-        report.force_scale = free_norm(size, free);
+        report.force_scale = trial_scale;
         break;
       }
       alpha *= 0.5;
@@ -94,7 +102,7 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
     ++report.iterations;
     report.residual_norms.push_back(norm);
     double x_norm = 0.0;
-    for (const Eigen::Index i : free) x_norm += x[i] * x[i];
+    for (const Eigen::Index i : map.representative) x_norm += x[i] * x[i];
     const double correction = alpha * dx.norm();
     if (std::isfinite(norm) && (correction <= settings.increment_tolerance * std::sqrt(x_norm) ||
                                 alpha * dx.lpNorm<Eigen::Infinity>() <= resolution)) {

@@ -1,6 +1,7 @@
 // Newton-Raphson on the frozen step's residual (implicit/frozen_step.hpp) for the increments of
 // the free dofs, with a backtracking line search. Prescribed dofs keep the values they have in x
-// and are eliminated from the system.
+// and are eliminated from the system; the dofs of a tied pair are one unknown, the sum of their
+// rows (implicit/dof_map.hpp), and stay equal. The norms below are those of the reduced rows.
 //
 // Convergence, tested after each iteration:
 // - equilibrium: the free residual's norm is below residual_tolerance times the norm of the
@@ -49,8 +50,9 @@ struct NewtonWorkspace {
   std::vector<Eigen::Triplet<double>> all, kept;
 };
 
-// Solves R(x) = 0 for the free dofs (prescribed[i] != 0 marks a prescribed dof); x holds the
-// initial guess and the prescribed values, and receives the solution.
+// Solves R(x) = 0 for the free dofs (prescribed[i] != 0 marks a prescribed dof), the tied pairs
+// of step.boundaries tied; x holds the initial guess (the second node of a pair takes the
+// first's) and the prescribed values, and receives the solution.
 NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& prescribed,
                                Eigen::VectorXd& x, LinearSolver& solver,
                                const NewtonSettings& settings, NewtonWorkspace& workspace);
