@@ -67,12 +67,6 @@ void check_implicit(const Scene& s, const Obj& root) {
   if (s.solver.mass_damping > 0.0)
     (solver / "mass_damping")
         .fail(fmt(s.solver.mass_damping) + " is not modelled" + why + "; allowed 0");
-  if (!s.tied.empty())
-    root.at("tied").fail("tied boundaries are not modelled" + why + "; allowed none");
-  for (const auto& [name, bc] : s.boundaries)
-    if (bc.absorbing)
-      (root.at("boundaries") / name / "absorbing")
-          .fail("absorbing boundaries are not modelled" + why + "; allowed false");
 }
 
 Scene build_scene(const json& root, const std::string& file) {

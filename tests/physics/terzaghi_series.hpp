@@ -48,9 +48,12 @@ struct TerzaghiRun {
   std::vector<double> pressure_error, degree_error;
   std::size_t samples = 0;  // how many of Tv were reached
   double base_reaction = 0.0;
+  std::string dir;  // the run's output directory
 };
 
-inline TerzaghiRun run_terzaghi(const Scene& scene, const std::string& name) {
+// also: called on every step the run observes, for what else a test measures.
+inline TerzaghiRun run_terzaghi(const Scene& scene, const std::string& name,
+                                const std::function<void(const Model&)>& also = {}) {
   TerzaghiRun run;
   const Derived d = derive(scene);
   const double H = scene.geometry.height, q = 1e4;
@@ -60,6 +63,7 @@ inline TerzaghiRun run_terzaghi(const Scene& scene, const std::string& name) {
   run.pressure_error.assign(run.Tv.size(), -1.0);
   run.degree_error.assign(run.Tv.size(), -1.0);
   auto observer = [&](const Model& m) {
+    if (also) also(m);
     run.base_reaction = 0.0;
     for (std::size_t a = 0; a < m.state.nodes.count; ++a) {
       if (m.state.nodes.y0[a] < 1e-9) run.base_reaction += m.state.nodes.reaction[kUy][a];
@@ -85,7 +89,8 @@ inline TerzaghiRun run_terzaghi(const Scene& scene, const std::string& name) {
     run.degree_error[next] = std::abs((settlement - s0) / (s_inf - s0) - terzaghi_degree(T));
     ++run.samples;
   };
-  run.result = run_quiet(scene, temp_dir(name), observer);
+  run.dir = temp_dir(name);
+  run.result = run_quiet(scene, run.dir, observer);
   return run;
 }
 

@@ -681,7 +681,7 @@ TEST(SceneErrors, CheckpointCadence) {
 }
 
 // solver.scheme = "implicit" needs time.dt and refuses what the implicit scheme does not model
-// yet, naming the key.
+// yet, naming the key; tied and absorbing boundaries it takes.
 TEST(SceneErrors, ImplicitSchemeRequirements) {
   json j = base();
   j["solver"]["scheme"] = "implicit";
@@ -704,6 +704,13 @@ TEST(SceneErrors, ImplicitSchemeRequirements) {
   json damped = j;
   damped["solver"]["newmark_gamma"] = 0.6;
   EXPECT_DOUBLE_EQ(otm::parse_scene(damped.dump(), "scene.json").solver.newmark_beta, 0.3025);
+  // Tied sides and absorbing boundaries are in the implicit scheme's matrix.
+  json boundaries = j;
+  boundaries["tied"] = json::array({json::array({"left", "right"})});
+  boundaries["boundaries"]["bottom"]["absorbing"] = true;
+  const otm::Scene tied = otm::parse_scene(boundaries.dump(), "scene.json");
+  EXPECT_EQ(tied.tied.size(), 1u);
+  EXPECT_TRUE(tied.boundaries.at("bottom").absorbing);
 }
 
 // The resolved scene a checkpoint holds reads back as the same scene, and the files it reads
