@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../support/soil_layer_scene.hpp"
 #include "physics_util.hpp"
 #include "solver/energy.hpp"
 #include "terzaghi_series.hpp"
@@ -22,21 +23,7 @@ using nlohmann::json;
 namespace otm {
 namespace {
 
-// The seed's embankment soil (§5), as in test_seismic_boundaries.cpp: V_p = 215.6 m/s undrained,
-// V_s = 95.3 m/s.
-json embankment_soil_layer(double width, double height, double spacing) {
-  return {{"geometry",
-           {{"type", "rectangle"}, {"width", width}, {"height", height}, {"spacing", spacing}}},
-          {"soil",
-           {{"model", "hencky"},
-            {"young_modulus", 50e6},
-            {"poisson_ratio", 0.3},
-            {"solid_density", 2647},
-            {"porosity", 0.322}}},
-          {"water", {{"bulk_modulus", 1e7}, {"density", 1000}, {"permeability", 1e-5}}},
-          {"time", {{"end", 1.0}, {"cfl", 0.8}}},
-          {"output", {{"vtu", false}}}};
-}
+using test::embankment_soil_layer;
 
 void implicit_scheme(json& j, double dt) {
   j["solver"]["scheme"] = "implicit";

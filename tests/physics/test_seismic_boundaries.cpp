@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "../support/soil_layer_scene.hpp"
 #include "physics_util.hpp"
 #include "solver/energy.hpp"
 
@@ -17,20 +18,7 @@ using nlohmann::json;
 namespace otm {
 namespace {
 
-// The seed's embankment soil (§5): rho = 2116.7 kg/m^3, G = 19.23 MPa, V_s = 95.3 m/s.
-json embankment_soil_layer(double width, double height, double spacing) {
-  return {{"geometry",
-           {{"type", "rectangle"}, {"width", width}, {"height", height}, {"spacing", spacing}}},
-          {"soil",
-           {{"model", "hencky"},
-            {"young_modulus", 50e6},
-            {"poisson_ratio", 0.3},
-            {"solid_density", 2647},
-            {"porosity", 0.322}}},
-          {"water", {{"bulk_modulus", 1e7}, {"density", 1000}, {"permeability", 1e-5}}},
-          {"time", {{"end", 1.0}, {"cfl", 0.8}}},
-          {"output", {{"vtu", false}}}};
-}
+using test::embankment_soil_layer;
 
 constexpr double kRho = 0.322 * 1000 + 0.678 * 2647;
 constexpr double kShearModulus = 50e6 / 2.6;

@@ -165,6 +165,17 @@ double worst_error(const std::string& name, const Profile& profile, double from)
   return worst;
 }
 
+// P4 within the band, and nearer the u-w row than the u-p row at z/H = 0.2-0.5.
+void expect_full_dynamics_in_p4(const Profile& profile) {
+  EXPECT_LE(worst_error("p4", profile, 0.1), 0.05);
+  const Table& t = tables().at("p4");
+  for (std::size_t i = 0; i < t.depth.size(); ++i) {
+    if (t.depth[i] < 0.2 - 1e-12 || t.depth[i] > 0.5 + 1e-12) continue;
+    const double value = profile.at(t.depth[i]);
+    EXPECT_LT(std::abs(value - t.uw[i]), std::abs(value - t.up[i])) << "z/H = " << t.depth[i];
+  }
+}
+
 }  // namespace
 
 TEST(ZcbDynamicConsolidation, P1NearDrained) {
@@ -186,13 +197,7 @@ TEST(ZcbDynamicConsolidation, P3UndrainedBelowTheBoundaryLayer) {
 
 TEST(ZcbDynamicConsolidation, P4NeedsFullDynamics) {
   const Profile profile = run_case("p4", 10.0);
-  EXPECT_LE(worst_error("p4", profile, 0.1), 0.05);
-  const Table& t = tables().at("p4");
-  for (std::size_t i = 0; i < t.depth.size(); ++i) {
-    if (t.depth[i] < 0.2 - 1e-12 || t.depth[i] > 0.5 + 1e-12) continue;
-    const double value = profile.at(t.depth[i]);
-    EXPECT_LT(std::abs(value - t.uw[i]), std::abs(value - t.up[i])) << "z/H = " << t.depth[i];
-  }
+  expect_full_dynamics_in_p4(profile);
 }
 
 // The implicit scheme at dt = T/40 (validation/cases/32_zcb_implicit.sh sweeps dt): P2 at 182
@@ -206,11 +211,5 @@ TEST(ZcbDynamicConsolidation, ImplicitP2AtFortyStepsAPeriod) {
 
 TEST(ZcbDynamicConsolidation, ImplicitP4AtFortyStepsAPeriod) {
   const Profile profile = run_case("p4", 10.0, 40);
-  EXPECT_LE(worst_error("p4", profile, 0.1), 0.05);
-  const Table& t = tables().at("p4");
-  for (std::size_t i = 0; i < t.depth.size(); ++i) {
-    if (t.depth[i] < 0.2 - 1e-12 || t.depth[i] > 0.5 + 1e-12) continue;
-    const double value = profile.at(t.depth[i]);
-    EXPECT_LT(std::abs(value - t.uw[i]), std::abs(value - t.up[i])) << "z/H = " << t.depth[i];
-  }
+  expect_full_dynamics_in_p4(profile);
 }
