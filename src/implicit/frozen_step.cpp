@@ -357,9 +357,8 @@ void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::Vecto
   }
 }
 
-void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
-                    std::vector<Eigen::Triplet<double>>& K) {
-  K.clear();
+template <class Sink>
+void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x, Sink& sink) {
   const int per = dofs_per_node(s);
   const bool wet = per == 4;           // w solved
   const bool water = !s.settings.dry;  // p and the water's mass
@@ -370,8 +369,8 @@ void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
   const Vec2 g = effective_gravity(s);
   const double rho_w = s.settings.water_density;
   auto add = [&](int row_node, int row_dof, int col_node, int col_dof, double value) {
-    K.emplace_back(static_cast<Eigen::Index>(per * row_node + row_dof),
-                   static_cast<Eigen::Index>(per * col_node + col_dof), value);
+    sink.add(static_cast<Eigen::Index>(per * row_node + row_dof),
+             static_cast<Eigen::Index>(per * col_node + col_dof), value);
   };
   for (std::size_t p = 0; p < s.start.points.count; ++p) {
     const PointIterate r = evaluate(s, p, x, per);
@@ -522,6 +521,16 @@ void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
       }
     }
   }
+}
+
+template void frozen_tangent<TripletSink>(const FrozenStep&, const Eigen::VectorXd&, TripletSink&);
+template void frozen_tangent<SlotSink>(const FrozenStep&, const Eigen::VectorXd&, SlotSink&);
+
+void frozen_tangent(const FrozenStep& s, const Eigen::VectorXd& x,
+                    std::vector<Eigen::Triplet<double>>& K) {
+  K.clear();
+  TripletSink sink{K};
+  frozen_tangent(s, x, sink);
 }
 
 }  // namespace otm

@@ -34,6 +34,7 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "implicit/tangent_sink.hpp"
 #include "physics/loads.hpp"
 #include "solver/settings.hpp"
 #include "solver/state.hpp"
@@ -84,8 +85,14 @@ int dofs_per_node(const FrozenStep& step);
 void frozen_residual(const FrozenStep& step, const Eigen::VectorXd& x, Eigen::VectorXd& R,
                      Eigen::VectorXd* size = nullptr);
 
-// dR/dx at x, as triplets in a fixed order (point by point, then the boundary segments); the
-// duplicates sum in setFromTriplets.
+// dR/dx at x, entry by entry into a sink (implicit/tangent_sink.hpp: TripletSink, SlotSink)
+// in a fixed order, point by point, then the boundary segments; entries of one (row, col) sum.
+// The order, and so the number of entries, depends on the shape table's connectivity, the
+// settings and the boundaries only, not on x.
+template <class Sink>
+void frozen_tangent(const FrozenStep& step, const Eigen::VectorXd& x, Sink& sink);
+
+// The same as triplets (cleared first); the duplicates sum in setFromTriplets.
 void frozen_tangent(const FrozenStep& step, const Eigen::VectorXd& x,
                     std::vector<Eigen::Triplet<double>>& K);
 

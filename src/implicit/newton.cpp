@@ -25,7 +25,56 @@ double coordinate_resolution(const Nodes& n) {
   return kCoordinateUlps * std::numeric_limits<double>::epsilon() * largest;
 }
 
+// The tangent at x through triplets: T^T K T (a tied pair's entries sum in setFromTriplets) into
+// w.K, the slot of every entry of frozen_tangent's sequence in K's values, and the connectivity
+// and unknowns they hold for.
+void find_pattern(const FrozenStep& step, const Eigen::VectorXd& x, const DofMap& map,
+                  NewtonWorkspace& w) {
+  frozen_tangent(step, x, w.all);
+  w.kept.clear();
+  for (const auto& t : w.all) {
+    const Eigen::Index r = map.unknown[static_cast<std::size_t>(t.row())];
+    const Eigen::Index c = map.unknown[static_cast<std::size_t>(t.col())];
+    if (r >= 0 && c >= 0) w.kept.emplace_back(r, c, t.value());
+  }
+  Eigen::SparseMatrix<double>& K = w.K;
+  K.resize(map.size(), map.size());
+  K.setFromTriplets(w.kept.begin(), w.kept.end());
+  K.makeCompressed();
+  w.slot.resize(w.all.size());
+  const int* outer = K.outerIndexPtr();
+  const int* inner = K.innerIndexPtr();
+  for (std::size_t k = 0; k < w.all.size(); ++k) {
+    const Eigen::Index r = map.unknown[static_cast<std::size_t>(w.all[k].row())];
+    const Eigen::Index c = map.unknown[static_cast<std::size_t>(w.all[k].col())];
+    if (r < 0 || c < 0) {
+      w.slot[k] = -1;
+      continue;
+    }
+    const int* found = std::lower_bound(inner + outer[c], inner + outer[c + 1], r);
+    w.slot[k] = static_cast<int>(found - inner);
+  }
+  w.offset = step.start.shape.offset;
+  w.node = step.start.shape.node;
+  w.unknown = map.unknown;
+  ++w.patterns;
+}
+
 }  // namespace
+
+bool assemble_tangent(const FrozenStep& step, const Eigen::VectorXd& x, const DofMap& map,
+                      NewtonWorkspace& w) {
+  const ShapeTable& shape = step.start.shape;
+  if (w.K.rows() == map.size() && w.unknown == map.unknown && w.offset == shape.offset &&
+      w.node == shape.node) {
+    std::fill(w.K.valuePtr(), w.K.valuePtr() + w.K.nonZeros(), 0.0);
+    SlotSink sink{w.slot, w.K.valuePtr()};
+    frozen_tangent(step, x, sink);
+    if (!sink.overflow && sink.next == w.slot.size()) return false;
+  }
+  find_pattern(step, x, map, w);
+  return true;
+}
 
 NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& prescribed,
                                Eigen::VectorXd& x, LinearSolver& solver,
@@ -51,9 +100,7 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
   const auto small = [&](double residual, double scale) {
     return residual <= settings.residual_tolerance * scale || residual <= settings.residual_floor;
   };
-  std::vector<Eigen::Triplet<double>>& all = workspace.all;
-  std::vector<Eigen::Triplet<double>>& kept = workspace.kept;
-  Eigen::SparseMatrix<double> K(nf, nf);
+  const Eigen::SparseMatrix<double>& K = workspace.K;
   for (int it = 0; it < settings.max_iterations; ++it) {
     if (!std::isfinite(norm)) {
       report.failure = "non-finite residual";
@@ -63,15 +110,10 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
       report.converged = true;
       return report;
     }
-    frozen_tangent(step, x, all);
-    kept.clear();
-    for (const auto& t : all) {  // T^T K T: a tied pair's entries sum in setFromTriplets
-      const Eigen::Index r = map.unknown[static_cast<std::size_t>(t.row())];
-      const Eigen::Index c = map.unknown[static_cast<std::size_t>(t.col())];
-      if (r >= 0 && c >= 0) kept.emplace_back(r, c, t.value());
+    if (assemble_tangent(step, x, map, workspace) || workspace.analyzed_by != &solver) {
+      solver.analyze(K);
+      workspace.analyzed_by = &solver;
     }
-    K.setFromTriplets(kept.begin(), kept.end());
-    if (it == 0) solver.analyze(K);  // the pattern is the step's: N and the neighbours are frozen
     if (!solver.factorize(K)) {
       report.failure = "singular tangent";
       return report;

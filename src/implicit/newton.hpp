@@ -22,6 +22,7 @@
 
 #include <vector>
 
+#include "implicit/dof_map.hpp"
 #include "implicit/frozen_step.hpp"
 #include "implicit/linear_solver.hpp"
 
@@ -44,11 +45,27 @@ struct NewtonReport {
   std::string failure;                 // why it stopped, if it did not converge
 };
 
-// Buffers kept from step to step (the tangent's triplets run to millions: allocating them anew
-// every step cost more than the solve).
+// Kept from step to step: the reduced tangent's pattern and, per entry of frozen_tangent's
+// sequence, its place in the matrix's values (-1: an entry of a prescribed dof), with the
+// connectivity and the unknowns they were found for. While those stay the same (a step whose
+// reconnect kept every point's neighbours), the tangent goes straight into the values, and the
+// solver's symbolic analysis of the pattern is kept too; otherwise the pattern is found again
+// from the sorted triplets (which run to millions: their buffers are kept as well).
 struct NewtonWorkspace {
   std::vector<Eigen::Triplet<double>> all, kept;
+  Eigen::SparseMatrix<double> K;
+  std::vector<int> slot;
+  std::vector<int> offset, node;      // the shape table's connectivity of the pattern
+  std::vector<Eigen::Index> unknown;  // the dof map's
+  const LinearSolver* analyzed_by = nullptr;
+  long patterns = 0;  // how many times the pattern was found from triplets (for the tests)
 };
+
+// The reduced tangent T^T K T (implicit/dof_map.hpp) at x into w.K: straight into the values of
+// the kept pattern if it is the one of this step's connectivity and unknowns (false), else
+// through the sorted triplets, keeping the new pattern and its slots (true: analyse it again).
+bool assemble_tangent(const FrozenStep& step, const Eigen::VectorXd& x, const DofMap& map,
+                      NewtonWorkspace& w);
 
 // Solves R(x) = 0 for the free dofs (prescribed[i] != 0 marks a prescribed dof), the tied pairs
 // of step.boundaries tied; x holds the initial guess (the second node of a pair takes the

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "implicit/implicit_step.hpp"
 #include "implicit/newton.hpp"
 #include "physics_util.hpp"
 #include "solver/explicit_step.hpp"
@@ -58,6 +59,55 @@ TEST(ImplicitNewton, QuadraticConvergenceOnAnElasticColumnUnderLoad) {
   EXPECT_GE(report.iterations, 3);
   std::printf("  %d iterations, %d checked for the quadratic rate, top settlement %.4f m\n",
               report.iterations, checked, -top);
+}
+
+// The tangent straight into the values of the kept pattern (NewtonWorkspace::slot) is the tangent
+// through sorted triplets: at an iterate other than the one the pattern was found at, the two
+// matrices have the same pattern and the same values to round-off (the direct sums may contract
+// into fused multiply-adds); and a changed connectivity is noticed and its pattern found again.
+// The loaded column of the test above, gravity on, increments of 1% of h varying node by node.
+TEST(ImplicitNewton, KeptPatternGivesTheTangentOfTheTriplets) {
+  const Scene scene = load_scene(test::source_path("input/terzaghi.json"),
+                                 {"loads.0.traction.1=-3e6", "gravity.1=-9.81"});
+  Model m = prepare_model(scene);
+  initialise(m);
+  const int per = dofs_per_node(m.settings);
+  const std::size_t nn = m.state.nodes.count;
+  std::vector<char> prescribed(per * nn, 0);
+  for (std::size_t a = 0; a < nn; ++a)
+    for (int d = 0; d < per; ++d) prescribed[per * a + d] = m.boundaries.prescribed(d, a);
+  const DofMap map = make_dof_map(prescribed, m.boundaries.tied_pairs, per);
+  const double h = m.settings.lme.spacing;
+  Eigen::VectorXd at_start = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(per * nn));
+  Eigen::VectorXd iterate = at_start;
+  for (Eigen::Index i = 0; i < iterate.size(); ++i)
+    if (!prescribed[static_cast<std::size_t>(i)]) iterate[i] = 0.01 * h * std::sin(0.7 * i);
+  const FrozenStep step{m.state, m.settings, m.boundaries, 0.05, {0.6, 0.3025}};
+  NewtonWorkspace kept, fresh;
+  EXPECT_TRUE(assemble_tangent(step, at_start, map, kept));  // the first: a pattern to find
+  EXPECT_FALSE(assemble_tangent(step, iterate, map, kept));  // the slots
+  EXPECT_TRUE(assemble_tangent(step, iterate, map, fresh));  // the triplets
+  const Eigen::SparseMatrix<double>&A = kept.K, &B = fresh.K;
+  ASSERT_EQ(A.nonZeros(), B.nonZeros());
+  ASSERT_GT(A.nonZeros(), 10 * map.size());
+  for (Eigen::Index c = 0; c <= A.outerSize(); ++c)
+    ASSERT_EQ(A.outerIndexPtr()[c], B.outerIndexPtr()[c]);
+  double largest = 0.0, worst = 0.0;
+  for (Eigen::Index k = 0; k < A.nonZeros(); ++k) {
+    ASSERT_EQ(A.innerIndexPtr()[k], B.innerIndexPtr()[k]);
+    largest = std::max(largest, std::abs(B.valuePtr()[k]));
+    worst = std::max(worst, std::abs(A.valuePtr()[k] - B.valuePtr()[k]));
+  }
+  std::printf("  %ld entries; slots against triplets: max difference %.2e of the largest entry\n",
+              static_cast<long>(A.nonZeros()), worst / largest);
+  EXPECT_LT(worst, 1e-13 * largest);
+  // One entry fewer in the last point: another pattern.
+  ShapeTable& t = m.state.shape;
+  t.offset.back() -= 1;
+  for (auto* v : {&t.N, &t.dNdx, &t.dNdy}) v->pop_back();
+  t.node.pop_back();
+  EXPECT_TRUE(assemble_tangent(step, iterate, map, kept));
+  EXPECT_EQ(kept.patterns, 2);
 }
 
 }  // namespace otm
