@@ -244,6 +244,27 @@ int dofs_per_node(const FrozenStep& step) {
   return step.mode == FrozenMode::dynamic ? dofs_per_node(step.settings) : 2;
 }
 
+void frozen_lumped_masses(const FrozenStep& s, const Eigen::VectorXd& x, LumpedMasses& out) {
+  const int per = dofs_per_node(s);
+  const ShapeTable& t = s.start.shape;
+  const std::size_t nn = s.start.nodes.count;
+  out.mass.assign(nn, 0.0);
+  out.mass_water.assign(nn, 0.0);
+  out.mass_water_over_n.assign(nn, 0.0);
+  out.drag.assign(nn, 0.0);
+  for (std::size_t p = 0; p < s.start.points.count; ++p) {
+    const PointIterate r = evaluate(s, p, x, per);
+    for (int e = t.offset[p]; e < t.offset[p + 1]; ++e) {
+      const int a = t.node[e];
+      const double N = t.N[e];
+      out.mass[a] += N * r.mass;
+      out.mass_water[a] += N * r.mass_w;
+      out.mass_water_over_n[a] += N * r.mass_n;
+      out.drag[a] += N * r.drag;
+    }
+  }
+}
+
 void frozen_residual(const FrozenStep& s, const Eigen::VectorXd& x, Eigen::VectorXd& R,
                      Eigen::VectorXd* size) {
   const int per = dofs_per_node(s);

@@ -84,6 +84,14 @@ int dofs_per_node(const FrozenStep& step);
 void frozen_residual(const FrozenStep& step, const Eigen::VectorXd& x, Eigen::VectorXd& R,
                      Eigen::VectorXd* size = nullptr);
 
+// The residual's lumped masses and drag at x, per node: sum_p N m_p over the step start's
+// shape functions, with each point's m, m_w, m_n and c at the iterate (the inertia, gravity and
+// drag terms of R). The mass alone in a dry scene (the others zero).
+struct LumpedMasses {
+  std::vector<double> mass, mass_water, mass_water_over_n, drag;
+};
+void frozen_lumped_masses(const FrozenStep& step, const Eigen::VectorXd& x, LumpedMasses& out);
+
 // dR/dx at x, as triplets in a fixed order (point by point, then the boundary segments); the
 // duplicates sum in setFromTriplets.
 void frozen_tangent(const FrozenStep& step, const Eigen::VectorXd& x,

@@ -2,11 +2,13 @@
 
 #include <omp.h>
 
+#include "implicit/energy_terms.hpp"
+
 namespace otm {
 
 NewtonReport implicit_step(Model& m, double dt, const ImplicitSettings& settings,
-                           LinearSolver& solver, NewtonWorkspace& workspace,
-                           PhaseSeconds& seconds) {
+                           LinearSolver& solver, NewtonWorkspace& workspace, PhaseSeconds& seconds,
+                           double& numerical_dissipation) {
   State& s = m.state;
   Nodes& n = s.nodes;
   const Boundaries& bc = m.boundaries;
@@ -35,6 +37,9 @@ NewtonReport implicit_step(Model& m, double dt, const ImplicitSettings& settings
   if (!report.converged) return report;
   Eigen::VectorXd R;
   frozen_residual(step, x, R);
+  LumpedMasses masses;
+  frozen_lumped_masses(step, x, masses);
+  numerical_dissipation = newmark_dissipation(n, x, per, masses, settings.newmark, dt);
   // Newmark at t + dt; prescribed components follow their velocity (as the explicit predictor).
   for (std::size_t a = 0; a < n.count; ++a) {
     for (int d = 0; d < per; ++d) {
@@ -57,6 +62,7 @@ NewtonReport implicit_step(Model& m, double dt, const ImplicitSettings& settings
     }
   }
   advance_configuration(s, m.settings, bc, m.scratch, seconds);
+  record_step_forces(m, masses, t + dt);
   s.time = t + dt;
   ++s.step;
   return report;

@@ -10,7 +10,7 @@ namespace otm {
 
 double EnergyBalance::residual() const {
   return kinetic + stored + drag_dissipation + plastic_dissipation + damping_dissipation +
-         absorbed - work() - initial;
+         absorbed + numerical_dissipation - work() - initial;
 }
 
 double EnergyBalance::level() const {

@@ -17,7 +17,11 @@ struct EnergyBalance {
   double plastic_dissipation = 0.0;  // sum over steps and points of V0 tau : delta eps^p [J/m]
   double damping_dissipation = 0.0;  // integral of the mass-damping force . (du, dw) [J/m]
   double absorbed = 0.0;             // -integral of dashpot force . du (absorbing boundaries) [J/m]
-  double external_work = 0.0;        // integral of (external + support forces) . du, dw [J/m]
+  // Implicit scheme: what Newmark's gamma > 1/2 dissipates, the inertia forces' trapezoidal
+  // work minus the kinetic energy's change, summed over the steps (implicit/energy_terms.hpp);
+  // 0 for gamma = 1/2, beta = 1/4 and in the explicit loop [J/m].
+  double numerical_dissipation = 0.0;
+  double external_work = 0.0;  // integral of (external + support forces) . du, dw [J/m]
   // Work of the internal force of the initial pore pressure p0: the force term uses the total
   // p = p0 + (p - p0), the stored energy only (p - p0)^2 V / 2Q, so the p0 part is counted here,
   // sum over steps and points of p0 (delta V + V delta div w) [J/m].
@@ -27,7 +31,8 @@ struct EnergyBalance {
 
   // W: external work + work of the initial pore pressure [J/m].
   double work() const { return external_work + initial_pore_pressure_work; }
-  // kinetic + stored + dissipations + absorbed - W - initial [J/m]: 0 for an exact balance.
+  // kinetic + stored + dissipations (numerical included) + absorbed - W - initial [J/m]: 0 for
+  // an exact balance.
   double residual() const;
   // max(|W|, kinetic + stored, initial): the largest energy level of the run [J/m].
   double level() const;
@@ -46,6 +51,8 @@ class EnergyMonitor {
   void start(const Model& m);            // after initialise()
   void accumulate_work(const Model& m);  // after every step: work and dissipation increments
   void update_levels(const Model& m);    // kinetic and stored energy now
+  // An implicit step's numerical dissipation, after accumulate_work.
+  void add_numerical_dissipation(double energy) { balance_.numerical_dissipation += energy; }
   const EnergyBalance& balance() const { return balance_; }
   // The accumulators and the previous step's forces, for checkpoints.
   void save(BinaryWriter& out) const;

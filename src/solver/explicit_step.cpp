@@ -9,6 +9,7 @@
 #include "physics/materials/elastic_state.hpp"
 #include "physics/mixture.hpp"
 #include "physics/permeability.hpp"
+#include "solver/boundary_forces.hpp"
 
 namespace otm {
 
@@ -321,10 +322,6 @@ void stress_resultants(const Points& points, bool with_water, Scratch& scratch) 
   for (long i = 0; i < np; ++i) store_stress_resultants(points, i, with_water, scratch);
 }
 
-namespace {
-
-// Adds the total traction of every load and the prescribed boundary pore pressures to the
-// nodal forces (serial: boundary only, fixed order). Segment (a, b) has the body on its left.
 void boundary_forces(Nodes& n, const Boundaries& boundaries, double t) {
   for (const TractionLoad& load : boundaries.loads) {
     const double scale = load.time_function(t);
@@ -354,8 +351,6 @@ void boundary_forces(Nodes& n, const Boundaries& boundaries, double t) {
   }
 }
 
-// Lysmer-Kuhlemeyer dashpots at the predicted velocity, lumped to the segment ends
-// (serial: boundary only, fixed order); kept apart in scratch.dashpot_force for the energy balance.
 void dashpot_forces(Nodes& n, const Boundaries& boundaries, Scratch& scratch) {
   if (boundaries.absorbing_boundaries.empty()) return;
   std::fill(scratch.dashpot_force[0].begin(), scratch.dashpot_force[0].end(), 0.0);
@@ -379,6 +374,8 @@ void dashpot_forces(Nodes& n, const Boundaries& boundaries, Scratch& scratch) {
     }
   }
 }
+
+namespace {
 
 struct RowSolution {
   double au, aw;

@@ -230,6 +230,8 @@ class TimeLoop {
       double dt = 0.0;
       if (implicit_) {
         dt = implicit_advance();
+        energy_.accumulate_work(m_);
+        energy_.add_numerical_dissipation(numerical_dissipation_);
       } else {
         dt = time_step_.next(m_);
         const bool finite = explicit_step(m_, dt, counters_.phase_seconds);
@@ -246,7 +248,7 @@ class TimeLoop {
                    p, s.points.x[p], s.points.y[p], alarm->value, InstabilityDetector::kPersistence,
                    InstabilityDetector::kFactor, alarm->scale, InstabilityDetector::kFloor));
       }
-      if (!implicit_ && s.step % kEnergyCheckEvery == 0) {
+      if (s.step % kEnergyCheckEvery == 0) {
         energy_.update_levels(m_);
         const EnergyBalance& e = energy_.balance();
         if (!std::isfinite(e.kinetic) || !std::isfinite(e.stored)) unstable("non-finite energy");
@@ -321,8 +323,8 @@ class TimeLoop {
     const double nominal = *scene_.time.dt;
     double dt = std::min(counters_.implicit_dt, scene_.time.end - s.time);
     for (;;) {
-      const NewtonReport r =
-          implicit_step(m_, dt, implicit_settings_, *solver_, workspace_, counters_.phase_seconds);
+      const NewtonReport r = implicit_step(m_, dt, implicit_settings_, *solver_, workspace_,
+                                           counters_.phase_seconds, numerical_dissipation_);
       counters_.newton_iterations += r.iterations;
       std::string history;
       for (const double norm : r.residual_norms) history += format(" %.3e", norm);
@@ -413,6 +415,7 @@ class TimeLoop {
   ImplicitSettings implicit_settings_;
   std::unique_ptr<LinearSolver> solver_;
   NewtonWorkspace workspace_;
+  double numerical_dissipation_ = 0.0;  // of the last implicit step
   std::vector<double> values_;
   RunResult result_;
 };

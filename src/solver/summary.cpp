@@ -54,23 +54,23 @@ void write_summary(const std::string& dir, const RunRecord& r) {
   summary["neighbour_rebuilds"] = m.state.search.rebuilds();
   summary["lme_extended_point_steps"] = m.state.lme_extended_point_steps;
   summary["lme_first_extended_step"] = m.state.lme_first_extended_step;
+  summary["energy"] = {{"kinetic", e.kinetic},
+                       {"stored", e.stored},
+                       {"drag_dissipation", e.drag_dissipation},
+                       {"plastic_dissipation", e.plastic_dissipation},
+                       {"damping_dissipation", e.damping_dissipation},
+                       {"external_work", e.external_work},
+                       {"initial_pore_pressure_work", e.initial_pore_pressure_work},
+                       {"absorbed", e.absorbed},
+                       {"initial", e.initial},
+                       {"residual", e.residual()},
+                       {"budget", e.input},
+                       {"level", e.level()},
+                       {"balance_error", e.relative_error()},
+                       {"balance_error_level", e.level_error()}};
   if (implicit) {
-    summary["energy"] = nullptr;  // the energy balance is the explicit loop's (README "Implicit")
-  } else {
-    summary["energy"] = {{"kinetic", e.kinetic},
-                         {"stored", e.stored},
-                         {"drag_dissipation", e.drag_dissipation},
-                         {"plastic_dissipation", e.plastic_dissipation},
-                         {"damping_dissipation", e.damping_dissipation},
-                         {"external_work", e.external_work},
-                         {"initial_pore_pressure_work", e.initial_pore_pressure_work},
-                         {"absorbed", e.absorbed},
-                         {"initial", e.initial},
-                         {"residual", e.residual()},
-                         {"budget", e.input},
-                         {"level", e.level()},
-                         {"balance_error", e.relative_error()},
-                         {"balance_error_level", e.level_error()}};
+    // Newmark's own loss (README "Implicit scheme"), one of the dissipations in the residual.
+    summary["energy"]["numerical_dissipation"] = e.numerical_dissipation;
   }
   if (const auto& g = r.geostatic) {
     const bool is_static = g->method == GeostaticSpec::Settling::static_;
