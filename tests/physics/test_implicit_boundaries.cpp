@@ -36,6 +36,7 @@ void implicit_scheme(json& j, double dt) {
 struct PulseResult {
   double entered = 0.0, after_reflection = 0.0, dt_over_critical = 0.0;
   double iterations_per_step = 0.0;
+  double absorbed = 0.0, residual_over_level = 0.0;  // summary.json energy
   double ratio() const { return after_reflection / entered; }
 };
 
@@ -79,6 +80,9 @@ PulseResult run_pulse(const json& j, const std::string& dir) {
   const RunResult r = test::run_quiet(scene, dir, observer);
   EXPECT_EQ(r.status, "completed") << r.message;
   const json summary = test::read_json(dir + "/summary.json");
+  const json& energy = summary["energy"];
+  result.absorbed = energy["absorbed"].get<double>();
+  result.residual_over_level = energy["residual"].get<double>() / energy["level"].get<double>();
   if (summary["scheme"] == "implicit") {
     result.dt_over_critical = summary["newton"]["dt_over_critical"].get<double>();
     result.iterations_per_step =
@@ -121,11 +125,22 @@ TEST(ImplicitBoundaries, AbsorbingBaseTakesThePWave) {
       "(absorbing), %.2f (fixed)\n",
       absorbing.entered, explicit_run.entered, absorbing.iterations_per_step,
       fixed.iterations_per_step);
+  std::printf(
+      "energy absorbed by the dashpots: implicit %.4f J/m, explicit %.4f J/m; residual / level "
+      "implicit %.3e (fixed base %.3e), explicit %.3e\n",
+      absorbing.absorbed, explicit_run.absorbed, absorbing.residual_over_level,
+      fixed.residual_over_level, explicit_run.residual_over_level);
   EXPECT_GT(absorbing.dt_over_critical, 2.0);
   EXPECT_GT(fixed.ratio(), 0.9);
   EXPECT_LT(absorbing.ratio(), 0.08);
   // The traction's pulse sampled at 6.7 steps: 7% less energy enters than in the explicit run.
   EXPECT_NEAR(absorbing.entered / explicit_run.entered, 1.0, 0.1);
+  // The energy balance: the dashpots take 364 J/m, 0.90 of the explicit run's 404 J/m (0.95 of
+  // what entered, explicit 0.98); residual / level 1.0e-3 (explicit 2.6e-4).
+  EXPECT_NEAR(absorbing.absorbed / explicit_run.absorbed, 1.0, 0.15);
+  EXPECT_NEAR(absorbing.absorbed / absorbing.entered, 1.0 - absorbing.ratio(), 0.05);
+  EXPECT_LT(std::abs(absorbing.residual_over_level), 3e-3);
+  EXPECT_LT(std::abs(fixed.residual_over_level), 3e-3);
 }
 
 // Terzaghi's column (input/terzaghi.json, two cells wide) with its smooth walls replaced by
