@@ -113,8 +113,8 @@ struct PointIterate {
   SymTensor b, tau;
   std::vector<Vec2> h;   // dF^-T g of each entry
   std::vector<Vec2> ht;  // consistent integration: the test gradients dF^-T (g + xi_a N)
-  // The test-function gradient of entry k in the forces (h itself under point integration).
-  const Vec2& test(int k) const { return ht.empty() ? h[k] : ht[k]; }
+  // The test-function gradient of an entry in the forces (h itself under point integration).
+  const Vec2& test(int entry) const { return ht.empty() ? h[entry] : ht[entry]; }
 };
 
 PointIterate evaluate(const FrozenStep& s, std::size_t p, const Eigen::VectorXd& x, int per_node) {

@@ -80,10 +80,8 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
                                Eigen::VectorXd& x, LinearSolver& solver,
                                const NewtonSettings& settings, NewtonWorkspace& workspace) {
   NewtonReport report;
-  const DofMap map =
-      make_dof_map(prescribed, step.boundaries.tied_pairs, dofs_per_node(step.settings));
+  const DofMap map = make_dof_map(prescribed, step.boundaries.tied_pairs, dofs_per_node(step));
   tie(map, x);
-  const Eigen::Index nf = map.size();
   Eigen::VectorXd R, trial_R, size, trial_size, Rr, size_r;
   const auto evaluate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& r, Eigen::VectorXd& sz,
                             double& norm, double& scale) {

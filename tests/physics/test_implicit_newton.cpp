@@ -17,6 +17,18 @@
 
 namespace otm {
 
+namespace {
+
+std::vector<char> prescribed_dofs(const Model& m) {
+  const int per = dofs_per_node(m.settings);
+  std::vector<char> prescribed(per * m.state.nodes.count, 0);
+  for (std::size_t a = 0; a < m.state.nodes.count; ++a)
+    for (int d = 0; d < per; ++d) prescribed[per * a + d] = m.boundaries.prescribed(d, a);
+  return prescribed;
+}
+
+}  // namespace
+
 TEST(ImplicitNewton, QuadraticConvergenceOnAnElasticColumnUnderLoad) {
   const Scene scene = load_scene(
       test::source_path("input/terzaghi.json"),
@@ -25,9 +37,7 @@ TEST(ImplicitNewton, QuadraticConvergenceOnAnElasticColumnUnderLoad) {
   initialise(m);
   const int per = dofs_per_node(m.settings);
   const std::size_t nn = m.state.nodes.count;
-  std::vector<char> prescribed(per * nn, 0);
-  for (std::size_t a = 0; a < nn; ++a)
-    for (int d = 0; d < per; ++d) prescribed[per * a + d] = m.boundaries.prescribed(d, a);
+  const std::vector<char> prescribed = prescribed_dofs(m);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(per * nn));
   const FrozenStep step{m.state, m.settings, m.boundaries, 0.05, {0.5, 0.25}};
   const auto solver = make_umfpack_solver();
@@ -73,15 +83,14 @@ TEST(ImplicitNewton, KeptPatternGivesTheTangentOfTheTriplets) {
   initialise(m);
   const int per = dofs_per_node(m.settings);
   const std::size_t nn = m.state.nodes.count;
-  std::vector<char> prescribed(per * nn, 0);
-  for (std::size_t a = 0; a < nn; ++a)
-    for (int d = 0; d < per; ++d) prescribed[per * a + d] = m.boundaries.prescribed(d, a);
+  const std::vector<char> prescribed = prescribed_dofs(m);
   const DofMap map = make_dof_map(prescribed, m.boundaries.tied_pairs, per);
   const double h = m.settings.lme.spacing;
   Eigen::VectorXd at_start = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(per * nn));
   Eigen::VectorXd iterate = at_start;
   for (Eigen::Index i = 0; i < iterate.size(); ++i)
-    if (!prescribed[static_cast<std::size_t>(i)]) iterate[i] = 0.01 * h * std::sin(0.7 * i);
+    if (!prescribed[static_cast<std::size_t>(i)])
+      iterate[i] = 0.01 * h * std::sin(0.7 * static_cast<double>(i));
   const FrozenStep step{m.state, m.settings, m.boundaries, 0.05, {0.6, 0.3025}};
   NewtonWorkspace kept, fresh;
   EXPECT_TRUE(assemble_tangent(step, at_start, map, kept));  // the first: a pattern to find

@@ -127,15 +127,7 @@ struct PulseResult {
 
 PulseResult pulse_column(bool absorbing, const std::string& name) {
   const std::string dir = test::temp_dir(name);
-  {
-    std::ofstream pulse(dir + "/pulse.txt");
-    pulse.precision(17);
-    pulse << "# time [s], traction factor: sin^2 pulse of 0.05 s\n";
-    for (int i = 0; i <= 100; ++i) {
-      const double t = 0.05 * i / 100.0;
-      pulse << t << ", " << std::pow(std::sin(M_PI * t / 0.05), 2) << "\n";
-    }
-  }
+  test::write_pulse_record(dir);
   json j = embankment_soil_layer(1.0, 40.0, 0.5);
   j["boundaries"] = {{"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
                      {"right", {{"u_x", "fixed"}, {"w_x", "fixed"}}}};

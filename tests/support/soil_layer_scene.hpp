@@ -3,7 +3,10 @@
 // tests of both schemes.
 #pragma once
 
+#include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace otm::test {
 
@@ -19,6 +22,18 @@ inline nlohmann::json embankment_soil_layer(double width, double height, double 
           {"water", {{"bulk_modulus", 1e7}, {"density", 1000}, {"permeability", 1e-5}}},
           {"time", {{"end", 1.0}, {"cfl", 0.8}}},
           {"output", {{"vtu", false}}}};
+}
+
+// DIR/pulse.txt: the record of a sin^2 traction pulse of 0.05 s (101 samples), for a load's
+// time function {"type": "record", "file": "pulse.txt"}.
+inline void write_pulse_record(const std::string& dir) {
+  std::ofstream pulse(dir + "/pulse.txt");
+  pulse.precision(17);
+  pulse << "# time [s], traction factor: sin^2 pulse of 0.05 s\n";
+  for (int i = 0; i <= 100; ++i) {
+    const double t = 0.05 * i / 100.0;
+    pulse << t << ", " << std::pow(std::sin(M_PI * t / 0.05), 2) << "\n";
+  }
 }
 
 }  // namespace otm::test
