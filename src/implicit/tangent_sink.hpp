@@ -28,6 +28,13 @@ struct SlotSink {
       return;
     }
     const int k = slot[next++];
+#if defined(__GNUC__) && defined(__SSE2__)
+    // value rounded to a double before the sum, as it is when stored in a triplet: without
+    // this the compiler may fuse the product that makes it into the sum (an FMA), and the
+    // values would differ from the triplets' in the last bits (and a resumed run, which finds
+    // its first pattern from triplets, from the uninterrupted one).
+    asm("" : "+x"(value));
+#endif
     if (k >= 0) values[k] += value;
   }
 };

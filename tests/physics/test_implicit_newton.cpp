@@ -73,8 +73,8 @@ TEST(ImplicitNewton, QuadraticConvergenceOnAnElasticColumnUnderLoad) {
 
 // The tangent straight into the values of the kept pattern (NewtonWorkspace::slot) is the tangent
 // through sorted triplets: at an iterate other than the one the pattern was found at, the two
-// matrices have the same pattern and the same values to round-off (the direct sums may contract
-// into fused multiply-adds); and a changed connectivity is noticed and its pattern found again.
+// matrices have the same pattern and the same values, bit for bit (a resumed run finds its first
+// pattern from triplets); and a changed connectivity is noticed and its pattern found again.
 // The loaded column of the test above, gravity on, increments of 1% of h varying node by node.
 TEST(ImplicitNewton, KeptPatternGivesTheTangentOfTheTriplets) {
   const Scene scene = load_scene(test::source_path("input/terzaghi.json"),
@@ -109,7 +109,7 @@ TEST(ImplicitNewton, KeptPatternGivesTheTangentOfTheTriplets) {
   }
   std::printf("  %ld entries; slots against triplets: max difference %.2e of the largest entry\n",
               static_cast<long>(A.nonZeros()), worst / largest);
-  EXPECT_LT(worst, 1e-13 * largest);
+  EXPECT_EQ(worst, 0.0);
   // One entry fewer in the last point: another pattern.
   ShapeTable& t = m.state.shape;
   t.offset.back() -= 1;
