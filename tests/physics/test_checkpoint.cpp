@@ -132,6 +132,18 @@ Scene terzaghi(std::vector<std::string> overrides) {
 
 }  // namespace
 
+// The implicit scheme: the resumed run finds its first tangent pattern from triplets where the
+// uninterrupted one had kept it (implicit/newton.hpp), and the Newton totals, the step to try
+// next and the energy accumulators (with the numerical dissipation of gamma = 0.6) come from
+// the checkpoint.
+TEST(Resume, ImplicitTerzaghi) {
+  const Scene scene =
+      load_scene(test::source_path("input/terzaghi.json"),
+                 {"geometry.width=0.05", "time.end=1", "output.interval=0.1",
+                  "solver.scheme=\"implicit\"", "time.dt=0.02", "solver.newmark_gamma=0.6"});
+  expect_resumes_identical(scene, {{17, 1, 2}, {33, 2, 1}});
+}
+
 // Before and after the re-estimate of the critical time step at step 40 (the estimate runs at
 // the start of step 40, warm-started from the eigenvector of the one before), and at an
 // arbitrary step, on 1 -> 2 and 2 -> 1 threads.
