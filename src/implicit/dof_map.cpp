@@ -31,6 +31,16 @@ DofMap make_dof_map(const std::vector<char>& prescribed,
   return map;
 }
 
+std::vector<char> prescribed_dofs(const Boundaries& boundaries, std::size_t node_count,
+                                  int dofs_per_node) {
+  const std::size_t per = static_cast<std::size_t>(dofs_per_node);
+  std::vector<char> prescribed(per * node_count, 0);
+  for (std::size_t a = 0; a < node_count; ++a)
+    for (std::size_t d = 0; d < per; ++d)
+      prescribed[per * a + d] = boundaries.prescribed(static_cast<int>(d), a) ? 1 : 0;
+  return prescribed;
+}
+
 void reduce(const DofMap& map, const Eigen::VectorXd& v, Eigen::VectorXd& out) {
   out.resize(map.size());
   for (std::size_t i = 0; i < map.unknown.size(); ++i) {

@@ -10,6 +10,8 @@
 #include <array>
 #include <vector>
 
+#include "physics/loads.hpp"
+
 namespace otm {
 
 struct DofMap {
@@ -24,6 +26,10 @@ struct DofMap {
 
 DofMap make_dof_map(const std::vector<char>& prescribed,
                     const std::vector<std::array<int, 2>>& tied_pairs, int dofs_per_node);
+
+// Per dof 1 where the boundaries prescribe it (Boundaries::prescribed), 0 elsewhere.
+std::vector<char> prescribed_dofs(const Boundaries& boundaries, std::size_t node_count,
+                                  int dofs_per_node);
 
 // T^T v: out[k] = the sum of v over the dofs of unknown k, in dof order.
 void reduce(const DofMap& map, const Eigen::VectorXd& v, Eigen::VectorXd& out);

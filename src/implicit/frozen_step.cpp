@@ -50,39 +50,38 @@ double velocity_size(const FrozenStep& s, double a_next_size, double v, double a
   return std::abs(v) + s.dt * (std::abs(1.0 - g) * std::abs(a) + g * a_next_size);
 }
 
+// Every node's accelerations (u, w) and relative water velocity at t_{n+1} by Newmark's
+// formulas, or (Sizes) by the same formulas on absolute values.
+template <bool Sizes>
+void newmark_motion(const FrozenStep& s, const Eigen::VectorXd& x, int per_node,
+                    std::vector<Vec2>& au, std::vector<Vec2>& aw, std::vector<Vec2>& wdot) {
+  const auto acceleration_of = [&s](double increment, double v, double a) {
+    return Sizes ? acceleration_size(s, increment, v, a) : acceleration(s, increment, v, a);
+  };
+  const auto velocity_of = [&s](double a_next, double v, double a) {
+    return Sizes ? velocity_size(s, a_next, v, a) : velocity(s, a_next, v, a);
+  };
+  const Nodes& n = s.start.nodes;
+  au.resize(n.count);
+  aw.assign(n.count, {0.0, 0.0});
+  wdot.assign(n.count, {0.0, 0.0});
+  for (std::size_t a = 0; a < n.count; ++a) {
+    const Eigen::Index i = static_cast<Eigen::Index>(per_node * a);
+    au[a] = {acceleration_of(x[i], n.vx[a], n.ax[a]), acceleration_of(x[i + 1], n.vy[a], n.ay[a])};
+    if (per_node == 4) {
+      aw[a] = {acceleration_of(x[i + 2], n.wvx[a], n.wax[a]),
+               acceleration_of(x[i + 3], n.wvy[a], n.way[a])};
+      wdot[a] = {velocity_of(aw[a][0], n.wvx[a], n.wax[a]),
+                 velocity_of(aw[a][1], n.wvy[a], n.way[a])};
+    }
+  }
+}
+
 NodeMotion node_motion(const FrozenStep& s, const Eigen::VectorXd& x, int per_node,
                        bool magnitudes = false) {
-  const Nodes& n = s.start.nodes;
   NodeMotion m;
-  m.au.resize(n.count);
-  m.aw.assign(n.count, {0.0, 0.0});
-  m.wdot.assign(n.count, {0.0, 0.0});
-  for (std::size_t a = 0; a < n.count; ++a) {
-    const Eigen::Index i = static_cast<Eigen::Index>(per_node * a);
-    m.au[a] = {acceleration(s, x[i], n.vx[a], n.ax[a]),
-               acceleration(s, x[i + 1], n.vy[a], n.ay[a])};
-    if (per_node == 4) {
-      m.aw[a] = {acceleration(s, x[i + 2], n.wvx[a], n.wax[a]),
-                 acceleration(s, x[i + 3], n.wvy[a], n.way[a])};
-      m.wdot[a] = {velocity(s, m.aw[a][0], n.wvx[a], n.wax[a]),
-                   velocity(s, m.aw[a][1], n.wvy[a], n.way[a])};
-    }
-  }
-  if (!magnitudes) return m;
-  m.au_size.resize(n.count);
-  m.aw_size.assign(n.count, {0.0, 0.0});
-  m.wdot_size.assign(n.count, {0.0, 0.0});
-  for (std::size_t a = 0; a < n.count; ++a) {
-    const Eigen::Index i = static_cast<Eigen::Index>(per_node * a);
-    m.au_size[a] = {acceleration_size(s, x[i], n.vx[a], n.ax[a]),
-                    acceleration_size(s, x[i + 1], n.vy[a], n.ay[a])};
-    if (per_node == 4) {
-      m.aw_size[a] = {acceleration_size(s, x[i + 2], n.wvx[a], n.wax[a]),
-                      acceleration_size(s, x[i + 3], n.wvy[a], n.way[a])};
-      m.wdot_size[a] = {velocity_size(s, m.aw_size[a][0], n.wvx[a], n.wax[a]),
-                        velocity_size(s, m.aw_size[a][1], n.wvy[a], n.way[a])};
-    }
-  }
+  newmark_motion<false>(s, x, per_node, m.au, m.aw, m.wdot);
+  if (magnitudes) newmark_motion<true>(s, x, per_node, m.au_size, m.aw_size, m.wdot_size);
   return m;
 }
 

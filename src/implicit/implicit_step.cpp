@@ -17,14 +17,13 @@ NewtonReport implicit_step(Model& m, double dt, const ImplicitSettings& settings
   const DofArrays v = dof_arrays(n);
   // Initial guess: the prescribed increments, and Newmark's predictor (a_{n+1} = 0) elsewhere.
   Eigen::VectorXd x(per * static_cast<Eigen::Index>(n.count));
-  std::vector<char> prescribed(static_cast<std::size_t>(x.size()), 0);
+  const std::vector<char> prescribed = prescribed_dofs(bc, n.count, per);
   for (std::size_t a = 0; a < n.count; ++a) {
     for (int d = 0; d < per; ++d) {
       const Eigen::Index i = per * static_cast<Eigen::Index>(a) + d;
       const double vel = (*v.vel[d])[a], acc = (*v.acc[d])[a];
-      if (bc.prescribed(d, a)) {
+      if (prescribed[static_cast<std::size_t>(i)]) {
         x[i] = 0.5 * dt * (bc.prescribed_velocity(d, a, t) + bc.prescribed_velocity(d, a, t + dt));
-        prescribed[static_cast<std::size_t>(i)] = 1;
       } else {
         x[i] = dt * vel + dt * dt * (0.5 - beta) * acc;
       }
@@ -35,8 +34,7 @@ NewtonReport implicit_step(Model& m, double dt, const ImplicitSettings& settings
   NewtonReport report = solve_frozen_step(step, prescribed, x, solver, settings.newton, workspace);
   seconds[kAccelerations] += omp_get_wtime() - start;
   if (!report.converged) return report;
-  Eigen::VectorXd R;
-  frozen_residual(step, x, R);
+  const Eigen::VectorXd& R = report.residual;
   LumpedMasses masses;
   frozen_lumped_masses(step, x, masses);
   numerical_dissipation = newmark_dissipation(n, x, per, masses, settings.newmark, dt);
@@ -47,7 +45,7 @@ NewtonReport implicit_step(Model& m, double dt, const ImplicitSettings& settings
       double &vel = (*v.vel[d])[a], &acc = (*v.acc[d])[a];
       (*v.inc[d])[a] = x[i];
       (*v.disp[d])[a] += x[i];
-      if (bc.prescribed(d, a)) {
+      if (prescribed[static_cast<std::size_t>(i)]) {
         const double v0 = bc.prescribed_velocity(d, a, t),
                      v1 = bc.prescribed_velocity(d, a, t + dt);
         acc = (v1 - v0) / dt;

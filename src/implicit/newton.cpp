@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "implicit/dof_map.hpp"
@@ -62,6 +63,16 @@ void find_pattern(const FrozenStep& step, const Eigen::VectorXd& x, const DofMap
 
 }  // namespace
 
+std::string residual_history(const NewtonReport& report) {
+  std::string text;
+  char number[32];
+  for (const double norm : report.residual_norms) {
+    std::snprintf(number, sizeof number, " %.3e", norm);
+    text += number;
+  }
+  return text;
+}
+
 bool assemble_tangent(const FrozenStep& step, const Eigen::VectorXd& x, const DofMap& map,
                       NewtonWorkspace& w) {
   const ShapeTable& shape = step.start.shape;
@@ -82,17 +93,23 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
   NewtonReport report;
   const DofMap map = make_dof_map(prescribed, step.boundaries.tied_pairs, dofs_per_node(step));
   tie(map, x);
-  Eigen::VectorXd R, trial_R, size, trial_size, Rr, size_r;
-  const auto evaluate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& r, Eigen::VectorXd& sz,
-                            double& norm, double& scale) {
-    frozen_residual(step, at, r, &sz);
+  Eigen::VectorXd R, trial_R, size, Rr, size_r;
+  // R and the norms of its reduced rows and of their force scale; Rr holds the last one evaluated.
+  const auto evaluate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& r, double& norm,
+                            double& scale) {
+    frozen_residual(step, at, r, &size);
     reduce(map, r, Rr);
-    reduce(map, sz, size_r);
+    reduce(map, size, size_r);
     norm = ordered_norm(Rr);
     scale = ordered_norm(size_r);
   };
+  const auto converged = [&]() {
+    report.converged = true;
+    report.residual = std::move(R);
+    return report;
+  };
   double norm = 0.0;
-  evaluate(x, R, size, norm, report.force_scale);
+  evaluate(x, R, norm, report.force_scale);
   report.residual_norms.push_back(norm);
   const double resolution = coordinate_resolution(step.start.nodes);
   const auto small = [&](double residual, double scale) {
@@ -104,10 +121,7 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
       report.failure = "non-finite residual";
       return report;
     }
-    if (small(norm, report.force_scale)) {
-      report.converged = true;
-      return report;
-    }
+    if (small(norm, report.force_scale)) return converged();
     if (assemble_tangent(step, x, map, workspace) || workspace.analyzed_by != &solver) {
       solver.analyze(K);
       workspace.analyzed_by = &solver;
@@ -128,11 +142,10 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
         if (k >= 0) trial[dof] = x[dof] + alpha * dx[k];
       }
       double trial_norm = 0.0, trial_scale = 0.0;
-      evaluate(trial, trial_R, trial_size, trial_norm, trial_scale);
+      evaluate(trial, trial_R, trial_norm, trial_scale);
       if ((std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm) || cut == 10) {
         x = trial;
         R.swap(trial_R);
-        size.swap(trial_size);
         norm = trial_norm;
         report.force_scale = trial_scale;
         break;
@@ -145,13 +158,11 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
     for (const Eigen::Index i : map.representative) x_norm += x[i] * x[i];
     const double correction = alpha * dx.norm();
     if (std::isfinite(norm) && (correction <= settings.increment_tolerance * std::sqrt(x_norm) ||
-                                alpha * dx.lpNorm<Eigen::Infinity>() <= resolution)) {
-      report.converged = true;
-      return report;
-    }
+                                alpha * dx.lpNorm<Eigen::Infinity>() <= resolution))
+      return converged();
   }
-  report.converged = small(norm, report.force_scale);
-  if (!report.converged) report.failure = "no convergence within the iteration limit";
+  if (small(norm, report.force_scale)) return converged();
+  report.failure = "no convergence within the iteration limit";
   return report;
 }
 

@@ -20,6 +20,7 @@
 // fraction, at most 10 times.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "implicit/dof_map.hpp"
@@ -43,7 +44,12 @@ struct NewtonReport {
   std::vector<double> residual_norms;  // of the free rows, before each iteration and at the end
   double force_scale = 0.0;            // of the free rows at the last iterate [N]
   std::string failure;                 // why it stopped, if it did not converge
+  // Converged: R at the returned x, every dof (the prescribed rows are the reactions).
+  Eigen::VectorXd residual;
 };
+
+// The residual norms, " %.3e" each: the history a log line or a message quotes.
+std::string residual_history(const NewtonReport& report);
 
 // Kept from step to step: the reduced tangent's pattern and, per entry of frozen_tangent's
 // sequence, its place in the matrix's values (-1: an entry of a prescribed dof), with the

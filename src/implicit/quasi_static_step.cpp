@@ -17,13 +17,12 @@ NewtonReport quasi_static_step(Model& m, FrozenMode mode, double dt, const Newto
   const double t = s.time;
   // The initial guess is no change; prescribed components take their increment over the step.
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * static_cast<Eigen::Index>(n.count));
-  std::vector<char> prescribed(static_cast<std::size_t>(x.size()), 0);
+  const std::vector<char> prescribed = prescribed_dofs(bc, n.count, 2);
   for (std::size_t a = 0; a < n.count; ++a) {
     for (int d = 0; d < 2; ++d) {
-      if (!bc.prescribed(d, a)) continue;
       const Eigen::Index i = 2 * static_cast<Eigen::Index>(a) + d;
-      x[i] = 0.5 * dt * (bc.prescribed_velocity(d, a, t) + bc.prescribed_velocity(d, a, t + dt));
-      prescribed[static_cast<std::size_t>(i)] = 1;
+      if (prescribed[static_cast<std::size_t>(i)])
+        x[i] = 0.5 * dt * (bc.prescribed_velocity(d, a, t) + bc.prescribed_velocity(d, a, t + dt));
     }
   }
   const double start = omp_get_wtime();
@@ -31,8 +30,7 @@ NewtonReport quasi_static_step(Model& m, FrozenMode mode, double dt, const Newto
   NewtonReport report = solve_frozen_step(step, prescribed, x, solver, newton, workspace);
   seconds[kAccelerations] += omp_get_wtime() - start;
   if (!report.converged) return report;
-  Eigen::VectorXd R;
-  frozen_residual(step, x, R);
+  const Eigen::VectorXd& R = report.residual;
   const DofArrays v = dof_arrays(n);
   for (std::size_t a = 0; a < n.count; ++a) {
     for (int d = 0; d < 4; ++d) {

@@ -12,14 +12,6 @@ namespace otm {
 
 namespace {
 
-std::vector<char> prescribed_dofs(const Model& m) {
-  const std::size_t count = m.state.nodes.count;
-  std::vector<char> prescribed(2 * count, 0);
-  for (std::size_t a = 0; a < count; ++a)
-    for (int d = 0; d < 2; ++d) prescribed[2 * a + d] = m.boundaries.prescribed(d, a) ? 1 : 0;
-  return prescribed;
-}
-
 double free_norm(const Eigen::VectorXd& v, const std::vector<char>& prescribed) {
   double sum = 0.0;
   for (Eigen::Index i = 0; i < v.size(); ++i)
@@ -50,21 +42,11 @@ double weight_norm(const Model& m, const std::vector<char>& prescribed) {
   return free_norm(W, prescribed);
 }
 
-std::string history(const NewtonReport& r) {
-  std::string text;
-  char buffer[32];
-  for (const double norm : r.residual_norms) {
-    std::snprintf(buffer, sizeof buffer, " %.3e", norm);
-    text += buffer;
-  }
-  return text;
-}
-
 }  // namespace
 
 StaticGravityReport solve_static_gravity(Model& m, const StaticGravitySettings& settings) {
   StaticGravityReport report;
-  const std::vector<char> prescribed = prescribed_dofs(m);
+  const std::vector<char> prescribed = prescribed_dofs(m.boundaries, m.state.nodes.count, 2);
   const auto solver = make_umfpack_solver();
   NewtonWorkspace workspace;
   PhaseSeconds seconds{};
@@ -91,7 +73,8 @@ StaticGravityReport solve_static_gravity(Model& m, const StaticGravitySettings& 
                    "otmsoil: static gravity load step %d, load factor %.4g -> %.4g: %s, %d "
                    "iterations, |R|%s N\n",
                    report.load_steps + 1, lambda, target,
-                   r.converged ? "converged" : "NOT converged", r.iterations, history(r).c_str());
+                   r.converged ? "converged" : "NOT converged", r.iterations,
+                   residual_history(r).c_str());
     if (!r.converged) {
       ++report.retries;
       if (0.5 * increment < kLoadStepFloor * nominal * (1.0 - 1e-12)) {
@@ -103,7 +86,7 @@ StaticGravityReport solve_static_gravity(Model& m, const StaticGravitySettings& 
                       "residual norms [N]:",
                       report.load_steps + 1, lambda, target, r.failure.c_str(),
                       1.0 / kLoadStepFloor, settings.load_steps);
-        throw Unstable(head + history(r));
+        throw Unstable(head + residual_history(r));
       }
       increment *= 0.5;
       continue;
@@ -121,7 +104,7 @@ StaticGravityReport solve_static_gravity(Model& m, const StaticGravitySettings& 
       throw Unstable(
           "geostatic static gravity solve failed in an equilibrium pass after the last "
           "load step: Newton did not converge (" +
-          r.failure + "); residual norms [N]:" + history(r));
+          r.failure + "); residual norms [N]:" + residual_history(r));
     report.residual = free_norm(out_of_balance(m, prescribed), prescribed) / weight;
   }
   return report;

@@ -326,8 +326,7 @@ class TimeLoop {
       const NewtonReport r = implicit_step(m_, dt, implicit_settings_, *solver_, workspace_,
                                            counters_.phase_seconds, numerical_dissipation_);
       counters_.newton_iterations += r.iterations;
-      std::string history;
-      for (const double norm : r.residual_norms) history += format(" %.3e", norm);
+      const std::string history = residual_history(r);
       if (r.converged) {
         if (options_.progress)
           std::fprintf(stderr,

@@ -17,18 +17,6 @@
 
 namespace otm {
 
-namespace {
-
-std::vector<char> prescribed_dofs(const Model& m) {
-  const int per = dofs_per_node(m.settings);
-  std::vector<char> prescribed(per * m.state.nodes.count, 0);
-  for (std::size_t a = 0; a < m.state.nodes.count; ++a)
-    for (int d = 0; d < per; ++d) prescribed[per * a + d] = m.boundaries.prescribed(d, a);
-  return prescribed;
-}
-
-}  // namespace
-
 TEST(ImplicitNewton, QuadraticConvergenceOnAnElasticColumnUnderLoad) {
   const Scene scene = load_scene(
       test::source_path("input/terzaghi.json"),
@@ -37,7 +25,7 @@ TEST(ImplicitNewton, QuadraticConvergenceOnAnElasticColumnUnderLoad) {
   initialise(m);
   const int per = dofs_per_node(m.settings);
   const std::size_t nn = m.state.nodes.count;
-  const std::vector<char> prescribed = prescribed_dofs(m);
+  const std::vector<char> prescribed = prescribed_dofs(m.boundaries, nn, per);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(per * nn));
   const FrozenStep step{m.state, m.settings, m.boundaries, 0.05, {0.5, 0.25}};
   const auto solver = make_umfpack_solver();
@@ -83,7 +71,7 @@ TEST(ImplicitNewton, KeptPatternGivesTheTangentOfTheTriplets) {
   initialise(m);
   const int per = dofs_per_node(m.settings);
   const std::size_t nn = m.state.nodes.count;
-  const std::vector<char> prescribed = prescribed_dofs(m);
+  const std::vector<char> prescribed = prescribed_dofs(m.boundaries, nn, per);
   const DofMap map = make_dof_map(prescribed, m.boundaries.tied_pairs, per);
   const double h = m.settings.lme.spacing;
   Eigen::VectorXd at_start = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(per * nn));
