@@ -41,23 +41,13 @@ struct PulseResult {
 };
 
 json pulse_column(const std::string& dir, bool absorbing, bool tied_sides) {
-  test::write_pulse_record(dir);
-  json j = embankment_soil_layer(1.0, 40.0, 0.5);
-  if (tied_sides)
+  json j = test::pulse_column_scene(dir, absorbing);
+  if (tied_sides) {  // the sides tied instead of walls, the base held laterally
+    j["boundaries"].erase("left");
+    j["boundaries"].erase("right");
     j["tied"] = json::array({json::array({"left", "right"})});
-  else
-    j["boundaries"] = {{"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
-                       {"right", {{"u_x", "fixed"}, {"w_x", "fixed"}}}};
-  if (absorbing)
-    j["boundaries"]["bottom"] = {{"absorbing", true}, {"w_y", "fixed"}};
-  else
-    j["boundaries"]["bottom"] = {{"u_y", "fixed"}, {"w_y", "fixed"}};
-  if (tied_sides) j["boundaries"]["bottom"]["u_x"] = "fixed";
-  j["loads"] = json::array({{{"boundary", "top"},
-                             {"traction", {0, -1e5}},
-                             {"time_function", {{"type", "record"}, {"file", "pulse.txt"}}}}});
-  j["time"]["end"] = 0.3;
-  j["time"]["cfl"] = 0.4;  // explicit dashpots need 2 V_p dt / h below about 1
+    j["boundaries"]["bottom"]["u_x"] = "fixed";
+  }
   return j;
 }
 

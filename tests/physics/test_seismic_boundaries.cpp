@@ -127,20 +127,7 @@ struct PulseResult {
 
 PulseResult pulse_column(bool absorbing, const std::string& name) {
   const std::string dir = test::temp_dir(name);
-  test::write_pulse_record(dir);
-  json j = embankment_soil_layer(1.0, 40.0, 0.5);
-  j["boundaries"] = {{"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
-                     {"right", {{"u_x", "fixed"}, {"w_x", "fixed"}}}};
-  if (absorbing)
-    j["boundaries"]["bottom"] = {{"absorbing", true}, {"w_y", "fixed"}};
-  else
-    j["boundaries"]["bottom"] = {{"u_y", "fixed"}, {"w_y", "fixed"}};
-  j["loads"] = json::array({{{"boundary", "top"},
-                             {"traction", {0, -1e5}},
-                             {"time_function", {{"type", "record"}, {"file", "pulse.txt"}}}}});
-  j["time"]["end"] = 0.3;
-  // Explicit dashpots (at the predicted velocity) need 2 V_p dt / h below about 1: cfl 0.4.
-  j["time"]["cfl"] = 0.4;
+  const json j = test::pulse_column_scene(dir, absorbing);
   const Scene scene = parse_scene(j.dump(), dir + "/scene.json");
 
   PulseResult result;

@@ -36,4 +36,26 @@ inline void write_pulse_record(const std::string& dir) {
   }
 }
 
+// The P pulse column of the absorbing-boundary tests: a 1 m x 40 m layer at h = 0.5 m between
+// smooth walls, the pulse record written to DIR as a total traction of 100 kPa on the top, to
+// 0.3 s at cfl 0.4 (explicit dashpots, at the predicted velocity, need 2 V_p dt / h below about
+// 1); the base absorbing, or fixed.
+inline nlohmann::json pulse_column_scene(const std::string& dir, bool absorbing) {
+  write_pulse_record(dir);
+  nlohmann::json j = embankment_soil_layer(1.0, 40.0, 0.5);
+  j["boundaries"] = {{"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
+                     {"right", {{"u_x", "fixed"}, {"w_x", "fixed"}}}};
+  if (absorbing)
+    j["boundaries"]["bottom"] = {{"absorbing", true}, {"w_y", "fixed"}};
+  else
+    j["boundaries"]["bottom"] = {{"u_y", "fixed"}, {"w_y", "fixed"}};
+  j["loads"] =
+      nlohmann::json::array({{{"boundary", "top"},
+                              {"traction", {0, -1e5}},
+                              {"time_function", {{"type", "record"}, {"file", "pulse.txt"}}}}});
+  j["time"]["end"] = 0.3;
+  j["time"]["cfl"] = 0.4;
+  return j;
+}
+
 }  // namespace otm::test
