@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "core/format.hpp"
+#include "physics/mixture.hpp"
+#include "solver/pore_closure.hpp"
 #include "solver/unstable.hpp"
 
 namespace otm {
@@ -20,8 +22,9 @@ constexpr double kLowDtFraction = 0.1;
 constexpr double kSmallestDtFraction = 1e-2;
 // The volume test runs every this many steps.
 constexpr int kVolumeCheckEvery = 10;
-// Re-estimate dt_crit early once some point's volume has changed this much since the last
-// estimate (nodes crowd together under compression and Q = K_w / n grows as n falls).
+// Re-estimate dt_crit early once some point's volume, or in a saturated run its porosity, has
+// changed this much since the last estimate (nodes crowd together under compression and
+// Q = K_w / n grows as n falls).
 constexpr double kVolumeChangeForNewDt = 0.05;
 
 // max_i |a_i / b_i - 1|; a max, so the result does not depend on the thread count.
@@ -30,6 +33,20 @@ double largest_relative_change(const Array& a, const Array& b) {
   const long n = static_cast<long>(a.size());
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (long i = 0; i < n; ++i) largest = std::max(largest, std::abs(a[i] / b[i] - 1.0));
+  return largest;
+}
+
+// max_i |n_i / n(J_i at the estimate) - 1|: Q = K_w / n grows with 1 / n, and near the solid's
+// compaction point n changes by (1 - n) / n times the relative change of J, so that a point
+// compacting from n = 0.05 to 0.01 multiplies Q by 5 while its J changes by 4%.
+double largest_porosity_change(const Points& p, const Array& J_at_estimate) {
+  double largest = 0.0;
+  const long n = static_cast<long>(p.count);
+#pragma omp parallel for schedule(static) reduction(max : largest)
+  for (long i = 0; i < n; ++i) {
+    const double before = porosity_from_J(p.porosity0[i], J_at_estimate[i]);
+    largest = std::max(largest, std::abs(p.porosity[i] / before - 1.0));
+  }
   return largest;
 }
 
@@ -51,7 +68,9 @@ double TimeStepController::next(const Model& m) {
   const State& s = m.state;
   const bool volume_changed =
       s.step % kVolumeCheckEvery == 0 &&
-      largest_relative_change(s.points.J, J_at_estimate_) > kVolumeChangeForNewDt;
+      (largest_relative_change(s.points.J, J_at_estimate_) > kVolumeChangeForNewDt ||
+       (!m.settings.dry &&
+        largest_porosity_change(s.points, J_at_estimate_) > kVolumeChangeForNewDt));
   // Where the points distort (a point nearing the edge of its neighbours' hull, as beside
   // a footing edge) the LME gradients, and omega_max with them, can grow within a few
   // steps: a critical dt 10 steps old let the drained footing at h = 0.15 m blow up. The
@@ -77,10 +96,21 @@ double TimeStepController::next(const Model& m) {
                                  s.points.x[stiffest], s.points.y[stiffest]);
   };
   if (!(free_dt >= kSmallestDtFraction * first_dt_)) {
+    // In a saturated run the pores closing (Q = K_w / n without bound) stiffen it as well.
+    const std::optional<std::size_t> compacted =
+        m.settings.dry ? std::nullopt : most_compacted(s.points);
+    const std::string porosity =
+        compacted ? format(
+                        "; the smallest porosity is n = %.3g (J = %.6g, n0 = %.3g), at "
+                        "material point %zu at (%.6g, %.6g)",
+                        s.points.porosity[*compacted], s.points.J[*compacted],
+                        s.points.porosity0[*compacted], *compacted, s.points.x[*compacted],
+                        s.points.y[*compacted])
+                  : std::string();
     throw Unstable(unstable_message(
-        s, format("the time step fell below %g of the first step's %.6g s, with the "
-                  "largest LME gradients (tr J^-1) at %s: its support has degenerated",
-                  kSmallestDtFraction, first_dt_, stiffest_point().c_str())));
+        s, format("the time step fell below %g of the first step's %.6g s; the largest LME "
+                  "gradients (tr J^-1) are at %s%s",
+                  kSmallestDtFraction, first_dt_, stiffest_point().c_str(), porosity.c_str())));
   }
   smallest_fraction_ = std::min(smallest_fraction_, free_dt / first_dt_);
   if (free_dt < kLowDtFraction * first_dt_ && !low_dt_) {

@@ -186,6 +186,7 @@ TEST(SimpleShear, PointIntegrationStopsBeforeGammaOneAndAHalf) {
     EXPECT_LE(run.stages[k].worst, 0.01) << "gamma " << kShears[k];
   }
   EXPECT_EQ(run.result.exit_code, kExitUnstable);
-  EXPECT_NE(run.result.message.find("its support has degenerated"), std::string::npos);
+  EXPECT_NE(run.result.message.find("the time step fell below 0.01"), std::string::npos)
+      << run.result.message;
   EXPECT_LT(run.top, 1.5 - 0.01);
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -292,4 +293,38 @@ TEST(Boundaries, PrescribedVelocityOedometerReactions) {
   std::printf("oedometer: top reaction %.2f, base %.2f, D eps w = %.2f N/m\n", v[2], v[4], force);
   EXPECT_NEAR(-v[2], force, 0.02 * force);
   EXPECT_NEAR(v[4], force, 0.02 * force);
+}
+
+// A saturated column of porosity n0 = 0.2 under 5 MPa: where it drains, beneath its top, the
+// skeleton compacts past the solid's compaction point J = 1 - n0 = 0.8 within 0.15 s. The time
+// step follows Q = K_w / n down to 1% of its first value (the porosity test of the dt
+// controller), the run stops with exit 3 at the first point with n <= 0, named with its
+// porosity and J (solver/pore_closure), and the probes it leaves are finite. (Before the
+// guard, the same run ended with dt = 0 and a message blaming a degenerated LME support.)
+TEST(Stability, ClosedPoresStopTheRunNamingThePoint) {
+  const Scene scene =
+      load_scene(test::source_path("input/terzaghi.json"),
+                 {"soil.porosity=0.2", "geometry.spacing=0.05", "water.permeability=1e-4",
+                  "loads.0.traction=[0,-5e6]", "loads.0.time_function.duration=0.2", "time.end=3",
+                  "output.vtu=false"});
+  const std::string dir = test::temp_dir("closed_pores");
+  const RunResult r = test::run_quiet(scene, dir);
+  ASSERT_EQ(r.exit_code, kExitUnstable) << r.message;
+  EXPECT_EQ(r.status, "unstable");
+  const std::string named = "compaction point: porosity n = 1 - (1 - n0) / J = ";
+  const std::size_t at = r.message.find(named);
+  ASSERT_NE(at, std::string::npos) << r.message;
+  const double porosity = std::stod(r.message.substr(at + named.size()));
+  EXPECT_LE(porosity, 0.0) << r.message;
+  EXPECT_GT(porosity, -1e-3) << r.message;  // caught as it crosses, not after a blow-up
+  std::ifstream probes(dir + "/probes.csv");
+  std::string line;
+  std::getline(probes, line);
+  int rows = 0;
+  while (std::getline(probes, line)) {
+    ++rows;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+    EXPECT_EQ(line.find("inf"), std::string::npos) << line;
+  }
+  EXPECT_GT(rows, 0);
 }
