@@ -203,18 +203,20 @@ TEST(Footing, DrainedLimitPressureMatchesPrandtl) {
   expect_drained_limit_pressure(h, summary, kCoarseSpacing);
 }
 
-// The same check at h = 0.15 m, where the soil beside the footing edge is sheared into slivers:
-// at s/B ~ 0.33 a point there leaves the hull of the nodes within its support radius (the
-// reconnect fallback, lme.hpp, takes its previous neighbours as well), and its LME gradients
-// grow within a few steps. Before the time step followed them (run.cpp, tr J^-1), this run blew
-// up at t = 8.47 s (s/B = 0.40) with a critical dt estimated 10 steps earlier.
+// The same check at h = 0.15 m, where the soil beside the footing edge is sheared into slivers
+// and the points at the cone's apex dilate without bound. Before the time step followed the
+// LME gradients (run.cpp, tr J^-1), this run blew up at t = 8.47 s (s/B = 0.40) with a critical
+// dt estimated 10 steps earlier. With the elastic metric's size unbounded (max_size_ratio
+// 1000) 1,445 point-steps leave the hull of their neighbours from s/B ~ 0.33 and take the
+// reconnect fallback (lme.hpp); with the default bound 1.25 (lme_metric.hpp, bounded_size) the
+// supports of the dilated points grow with their node clouds and none does (q +0.9%).
 TEST(Footing, DrainedRunThroughTheDistortedFootingEdge) {
   const Scene scene = load_scene(test::source_path("input/footing_drained.json"),
                                  {"geometry.spacing=0.15", "output.vtu=false"});
   nlohmann::json summary;
   const FootingHistory h = run_footing(scene, "footing_drained_h015", &summary);
   expect_drained_limit_pressure(h, summary, 0.15);
-  EXPECT_GT(static_cast<long>(summary["lme_extended_point_steps"]), 0);  // fallback exercised
+  EXPECT_EQ(static_cast<long>(summary["lme_extended_point_steps"]), 0);
 }
 
 // Reference §4.2 item 2 on the saturated seed soil (H = -10 kPa, plane-strain matching) at 5
