@@ -137,8 +137,6 @@ const char* metric_name(LmeMetric metric) {
       return "isotropic";
     case LmeMetric::deformation:
       return "deformation";
-    case LmeMetric::bounded:
-      return "bounded";
     case LmeMetric::elastic:
       break;
   }
@@ -195,13 +193,12 @@ MetricCase& metric_case(long metric, long gamma_xy) {
 }
 
 // The saturated block on 1 thread with the LME metric arg 0 (otm::LmeMetric: 0 isotropic,
-// 1 deformation, 2 elastic, 3 bounded), undeformed (arg 1 = gamma_xy = 0) or pre-sheared to
-// gamma_xy = arg 1 (preshear): ns per point-step, whole (wall time, and ns_cpu_per_point_step: the
-// median over the steps of the thread CPU time) and per phase (wall; ns_reconnect:
-// compute_shape_table). The other metrics' cases step the isotropic case of the same gamma_xy
-// alternately with their own, as BM_DryVersusSaturatedStep does, so that the machine's load falls
-// on both alike: cpu_over_isotropic and reconnect_over_isotropic are the ratios within the
-// repetition.
+// 1 deformation, 2 elastic), undeformed (arg 1 = gamma_xy = 0) or pre-sheared to gamma_xy = arg 1
+// (preshear): ns per point-step, whole (wall time, and ns_cpu_per_point_step: the median over the
+// steps of the thread CPU time) and per phase (wall; ns_reconnect: compute_shape_table). The
+// deformation and elastic cases step the isotropic case of the same gamma_xy alternately with
+// their own, as BM_DryVersusSaturatedStep does, so that the machine's load falls on both alike:
+// cpu_over_isotropic and reconnect_over_isotropic are the ratios within the repetition.
 void BM_ExplicitStepByMetric(benchmark::State& state) {
   omp_set_num_threads(1);
   MetricCase& c = metric_case(state.range(0), state.range(1));
@@ -255,7 +252,7 @@ BENCHMARK(BM_ExplicitStepDry)
     ->MinTime(3.0);
 BENCHMARK(BM_DryVersusSaturatedStep)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(6.0);
 BENCHMARK(BM_ExplicitStepByMetric)
-    ->ArgsProduct({{0, 1, 2, 3}, {0, 1, 2}})
+    ->ArgsProduct({{0, 1, 2}, {0, 1, 2}})
     ->ArgNames({"metric", "gamma_xy"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

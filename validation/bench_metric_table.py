@@ -21,7 +21,7 @@ import json
 import re
 import sys
 
-METRICS = ("isotropic", "deformation", "elastic", "bounded")  # otm::LmeMetric order: arg "metric"
+METRICS = ("isotropic", "deformation", "elastic")  # otm::LmeMetric order: arg "metric"
 SHEARS = (0, 1, 2)
 BARS = {0: 1.3, 1: 1.6}  # elastic / isotropic
 STEP, ALONE = "BM_ExplicitStepByMetric", "BM_ComputeShapeTableByMetric"

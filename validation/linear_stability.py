@@ -30,7 +30,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BLOCKS = ["box", "loaded", "shear"]
-METRICS = ["isotropic", "deformation", "elastic", "bounded"]
+METRICS = ["isotropic", "deformation", "elastic"]
 SETTINGS = [("point", 1), ("consistent", 1), ("point", 4)]
 # Columns of the markdown tables (the CSV may hold finer steps, used for the thresholds).
 TABLE_STATES = {
@@ -156,8 +156,7 @@ def main():
         return threshold(block, c) if c else None
 
     # ---- plot: rows = blocks, columns = integration settings.
-    colours = {"isotropic": "tab:red", "deformation": "tab:blue", "elastic": "tab:green",
-               "bounded": "tab:purple"}
+    colours = {"isotropic": "tab:red", "deformation": "tab:blue", "elastic": "tab:green"}
     styles = {0.8: ":", 1.8: "-", 4.0: "--"}
     fig, axes = plt.subplots(3, 3, figsize=(13, 11), sharey="row")
     for i, block in enumerate(BLOCKS):

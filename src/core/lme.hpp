@@ -24,7 +24,6 @@ struct LmeSettings {
   int max_iterations = 50;
   // isotropic: B = beta I; otherwise each point's own B (Points::metric_*), h = h0.
   LmeMetric metric = LmeMetric::isotropic;
-  double max_anisotropy = 36.0;  // the bound a_max of the bounded metric (lme_metric.hpp)
   double max_size_ratio = 1.25;  // the bound c of the elastic metric's size (lme_metric.hpp)
 
   double beta() const { return gamma / (spacing * spacing); }

@@ -12,11 +12,6 @@
 //                cloud's (bounded_size): a point that dilates or compacts plastically at a
 //                cone's apex, with no bound on its volume change, keeps a support that covers
 //                between 1/c and c times the nodes of its reference support.
-//   bounded:     the deformation metric B = (gamma / h0^2) (F F^T)^-1 with its eigenvalue ratio
-//                a taken through a smooth bound (bounded_anisotropy): unchanged up to
-//                sqrt(a_max), then rising monotonically towards a_max, never reaching it. Its
-//                size follows the node density (det B = (gamma / h0^2)^2 / J^2) and its shape
-//                follows the node cloud up to the bound, also where the point flows plastically.
 #pragma once
 
 #include <algorithm>
@@ -24,7 +19,7 @@
 
 namespace otm {
 
-enum class LmeMetric { isotropic, deformation, elastic, bounded };
+enum class LmeMetric { isotropic, deformation, elastic };
 
 struct Metric {
   double xx = 0.0, xy = 0.0, yy = 0.0;
@@ -73,31 +68,6 @@ inline Metric bounded_size(const Metric& b, double beta, double J, double max_si
   if (bounded == s) return b;
   const double f = bounded / s;
   return {f * b.xx, f * b.xy, f * b.yy};
-}
-
-// B with its eigenvalue ratio a = e^(2t) mapped to a' = e^(2t') and det B kept, where
-// t' = t up to t0 = t_max / 2 and t' = t_max - (t_max - t0) exp(-(t - t0) / (t_max - t0)) beyond
-// (value and slope continuous at t0, t' < t_max = ln(a_max) / 2). A unit-determinant 2x2 SPD M
-// is cosh(t) I + sinh(t) N with N symmetric, traceless and N^2 = I, so the map is
-// M' = cosh(t') I + sinh(t') / sinh(t) (M - cosh(t) I).
-inline Metric bounded_anisotropy(const Metric& b, double max_anisotropy) {
-  const double size = std::sqrt(b.det());
-  const double half_trace = 0.5 * (b.xx + b.yy) / size;  // cosh(t)
-  const double t_max = 0.5 * std::log(max_anisotropy), t0 = 0.5 * t_max;
-  const double t = std::acosh(std::max(half_trace, 1.0));
-  if (!(t > t0)) return b;
-  const double t_bounded = t_max - (t_max - t0) * std::exp(-(t - t0) / (t_max - t0));
-  const double c = std::cosh(t_bounded), k = std::sinh(t_bounded) / std::sinh(t);
-  const double diagonal = size * (c - k * half_trace);
-  return {diagonal + k * b.xx, k * b.xy, diagonal + k * b.yy};
-}
-
-// The bounded deformation metric of a point with in-plane deformation gradient F.
-inline Metric bounded_deformation_metric(double beta, double max_anisotropy, double fxx, double fxy,
-                                         double fyx, double fyy) {
-  // (F F^T)^-1 = F^-T F^-1: the push-forward of beta I by F.
-  return bounded_anisotropy(push_forward(Metric::isotropic(beta), fxx, fxy, fyx, fyy),
-                            max_anisotropy);
 }
 
 // Principal square root of a symmetric positive definite 2x2 tensor:

@@ -10,10 +10,6 @@ namespace {
 // Largest LME support radius [spacings] and neighbour-bin skin [support radii].
 constexpr double kMaxSupportRadius = 10.0;
 constexpr double kMaxSkin = 10.0;
-// The bounded metric's a_max: the identity of its bound reaches sqrt(a_max); beyond 1e4 the
-// support ellipse is 100 times longer than wide.
-constexpr double kMinAnisotropyBound = 4.0;
-constexpr double kMaxAnisotropyBound = 1e4;
 // The elastic metric's size bound c: from 1 (the size follows J) to 1e3 (no bound in practice).
 constexpr double kMaxSizeRatio = 1e3;
 
@@ -24,18 +20,10 @@ LmeSpec parse_lme(const json& j, const Loc& loc) {
   static const EnumTable<S> kSearch = {{"cell_list", S::cell_list}, {"kd_tree", S::kd_tree}};
   static const EnumTable<LmeMetric> kMetric = {{"isotropic", LmeMetric::isotropic},
                                                {"deformation", LmeMetric::deformation},
-                                               {"elastic", LmeMetric::elastic},
-                                               {"bounded", LmeMetric::bounded}};
-  Obj o(j, loc,
-        {"gamma", "tolerance", "search", "skin", "metric", "max_anisotropy", "max_size_ratio"});
+                                               {"elastic", LmeMetric::elastic}};
+  Obj o(j, loc, {"gamma", "tolerance", "search", "skin", "metric", "max_size_ratio"});
   LmeSpec l;
   l.metric = o.enumeration_or("metric", kMetric, l.metric);
-  l.max_anisotropy = o.number_or("max_anisotropy", l.max_anisotropy);
-  if (!(l.max_anisotropy >= kMinAnisotropyBound && l.max_anisotropy <= kMaxAnisotropyBound))
-    o.at("max_anisotropy")
-        .fail(fmt(l.max_anisotropy) + " is out of range; allowed " + fmt6(kMinAnisotropyBound) +
-              " <= max_anisotropy <= " + fmt6(kMaxAnisotropyBound) +
-              " (the bounded metric's largest eigenvalue ratio)");
   l.max_size_ratio = o.number_or("max_size_ratio", l.max_size_ratio);
   if (!(l.max_size_ratio >= 1.0 && l.max_size_ratio <= kMaxSizeRatio))
     o.at("max_size_ratio")

@@ -134,7 +134,6 @@ struct LmeSpec {
   double skin = 0.3;  // neighbour-bin skin as a fraction of the support radius
   // The prior's metric B (core/lme_metric.hpp, reference §6.5), h0 = geometry.spacing.
   LmeMetric metric = LmeMetric::elastic;
-  double max_anisotropy = 36.0;  // a_max of the bounded metric
   double max_size_ratio = 1.25;  // c of the elastic metric's size bound
 };
 

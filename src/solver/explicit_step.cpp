@@ -59,10 +59,8 @@ void move(Nodes& nodes, Points& points, const ShapeTable& shape) {
 }
 
 void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& delta_ln_J,
-            Array& delta_div_w, bool with_water, const LmeSettings& lme) {
-  const bool push_metric = lme.metric != LmeMetric::isotropic;
-  const bool bounded_metric = lme.metric == LmeMetric::bounded;
-  const double beta = lme.beta();
+            Array& delta_div_w, bool with_water, LmeMetric metric) {
+  const bool push_metric = metric != LmeMetric::isotropic;
   const long np = static_cast<long>(points.count);
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
@@ -96,11 +94,8 @@ void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& 
     if (push_metric) {
       // B <- dF^-T B dF^-1 (reference §6.5), and the multiplier with it, lambda <- dF^-T lambda,
       // which keeps the exponent lambda . d_a and so warm-starts exactly under an affine step.
-      const Metric b =
-          bounded_metric
-              ? bounded_deformation_metric(beta, lme.max_anisotropy, Fxx, Fxy, Fyx, Fyy)
-              : push_forward({points.metric_xx[p], points.metric_xy[p], points.metric_yy[p]}, fxx,
-                             fxy, fyx, fyy);
+      const Metric b = push_forward({points.metric_xx[p], points.metric_xy[p], points.metric_yy[p]},
+                                    fxx, fxy, fyx, fyy);
       points.metric_xx[p] = b.xx;
       points.metric_xy[p] = b.xy;
       points.metric_yy[p] = b.yy;
@@ -596,7 +591,7 @@ void advance_configuration(State& state, const Settings& settings, const Boundar
   timed(kMove, [&] { move(state.nodes, state.points, state.shape); });
   timed(kDeform, [&] {
     deform(state.points, state.nodes, state.shape, scratch.delta_ln_J, scratch.delta_div_w,
-           !settings.dry, settings.lme);
+           !settings.dry, settings.lme.metric);
   });
   if (!settings.dry) {  // dry: p stays 0
     timed(kPorePressure, [&] {

@@ -38,10 +38,9 @@ void move(Nodes& nodes, Points& points, const ShapeTable& shape);
 //    balance); increments of ln J and div w (div w is left untouched when with_water is false:
 //    dry single-phase runs); the incremental gradient Delta F is composed into Points::dF* for
 //    phase 7.
-//    The LME metric of a deformation-following kind is pushed forward, B <- dF^-T B dF^-1, and
-//    the bounded one is the bound of that push of F (core/lme_metric.hpp).
+//    The LME metric of a deformation-following kind is pushed forward, B <- dF^-T B dF^-1.
 void deform(Points& points, const Nodes& nodes, const ShapeTable& shape, Array& delta_ln_J,
-            Array& delta_div_w, bool with_water = true, const LmeSettings& lme = LmeSettings{});
+            Array& delta_div_w, bool with_water = true, LmeMetric metric = LmeMetric::isotropic);
 // 4. Pore pressure dp = -Q(n) (d ln J + d div w) with the porosity of phase 3. In the drained
 //    settling of the geostatic stage (Settings::hold_pore_pressure) p is held instead.
 void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& delta_div_w,

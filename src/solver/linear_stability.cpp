@@ -19,7 +19,7 @@ void forces_after_increment(Model& m, const Array& dux, const Array& duy, Array&
   m.state.nodes.duy = duy;
   move(m.state.nodes, m.state.points, m.state.shape);
   deform(m.state.points, m.state.nodes, m.state.shape, m.scratch.delta_ln_J, m.scratch.delta_div_w,
-         !m.settings.dry, m.settings.lme);
+         !m.settings.dry, m.settings.lme.metric);
   reconnect(m.state, m.settings, m.boundaries);
   lump_masses(m.state, m.settings, m.scratch);
   effective_stress(m.state.points, m.settings, m.scratch);
@@ -108,11 +108,7 @@ void set_homogeneous_state(Model& m, const Tensor2& F) {
   // b = F F^T in plane.
   const double bxx = F.xx * F.xx + F.xy * F.xy, bxy = F.xx * F.yx + F.xy * F.yy,
                byy = F.yx * F.yx + F.yy * F.yy;
-  const LmeSettings& lme = m.settings.lme;
-  const Metric metric =
-      lme.metric == LmeMetric::bounded
-          ? bounded_deformation_metric(lme.beta(), lme.max_anisotropy, F.xx, F.xy, F.yx, F.yy)
-          : metric_of_stretch(lme.beta(), bxx, bxy, byy, 1.0, 0.0, 1.0);
+  const Metric metric = metric_of_stretch(m.settings.lme.beta(), bxx, bxy, byy, 1.0, 0.0, 1.0);
   for (std::size_t i = 0; i < p.count; ++i) {
     p.x[i] = F.xx * p.x0[i] + F.xy * p.y0[i];
     p.y[i] = F.yx * p.x0[i] + F.yy * p.y0[i];
@@ -128,7 +124,7 @@ void set_homogeneous_state(Model& m, const Tensor2& F) {
     p.be_yy[i] = byy;
     p.be_zz[i] = 1.0;
     p.lambda_x[i] = p.lambda_y[i] = 0.0;
-    if (lme.metric != LmeMetric::isotropic) {
+    if (m.settings.lme.metric != LmeMetric::isotropic) {
       p.metric_xx[i] = metric.xx;
       p.metric_xy[i] = metric.xy;
       p.metric_yy[i] = metric.yy;

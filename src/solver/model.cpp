@@ -116,7 +116,6 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.settings.lme.tolerance = scene.lme.tolerance;
   m.settings.lme.spacing = mesh.spacing;
   m.settings.lme.metric = scene.lme.metric;
-  m.settings.lme.max_anisotropy = scene.lme.max_anisotropy;
   m.settings.lme.max_size_ratio = scene.lme.max_size_ratio;
   m.settings.consistent_integration =
       scene.solver.integration == SolverSpec::Integration::consistent;

@@ -38,7 +38,7 @@ TEST(LinearStability, CompressedBoxIsStableWithTheDeformationMetric) {
   std::printf("box, isotropic, gamma 1.8, lambda_z 0.6: min omega^2 = %.4g G/(rho h^2)\n",
               isotropic);
   EXPECT_LT(isotropic, -0.5);
-  for (const char* metric : {"deformation", "elastic", "bounded"}) {
+  for (const char* metric : {"deformation", "elastic"}) {
     for (const auto& [gamma, stretch] :
          {std::pair{1.8, 0.9}, {1.8, 0.7}, {1.8, 0.5}, {4.0, 0.9}, {4.0, 0.7}}) {
       c.metric = metric;
@@ -83,17 +83,14 @@ TEST(LinearStability, ShearedLayerIsStableWithTheDeformationMetric) {
   c.block = StabilityBlock::shear;
   c.cells_x = 6;
   c.cells_y = 4;
-  for (const char* metric : {"deformation", "bounded"}) {
-    for (const double gamma : {1.8, 4.0}) {
-      for (const double shear : {0.5, 1.0}) {
-        c.metric = metric;
-        c.gamma = gamma;
-        c.state = shear;
-        const double w2 = smallest_omega2(c);
-        std::printf("shear, %s, gamma %.1f, gamma_xy %.1f: min omega^2 = %.4g G/(rho h^2)\n",
-                    metric, gamma, shear, w2);
-        EXPECT_GT(w2, 0.02) << metric << " gamma " << gamma << " gamma_xy " << shear;
-      }
+  for (const double gamma : {1.8, 4.0}) {
+    for (const double shear : {0.5, 1.0}) {
+      c.gamma = gamma;
+      c.state = shear;
+      const double w2 = smallest_omega2(c);
+      std::printf("shear, deformation, gamma %.1f, gamma_xy %.1f: min omega^2 = %.4g G/(rho h^2)\n",
+                  gamma, shear, w2);
+      EXPECT_GT(w2, 0.02) << "gamma " << gamma << " gamma_xy " << shear;
     }
   }
 }

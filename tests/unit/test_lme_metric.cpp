@@ -261,65 +261,6 @@ TEST(NeighbourSearch, EllipseQueryMatchesBruteForce) {
   }
 }
 
-// The bounded metric's bound (lme_metric.hpp): below sqrt(a_max) B is left as it is; beyond it
-// det B and the eigenvectors are kept, the eigenvalue ratio rises monotonically, continuously
-// and with a continuous slope through the knee, and stays below a_max however large a grows.
-TEST(LmeMetric, BoundedAnisotropyKeepsSizeAndAxesAndStaysBelowItsBound) {
-  const double gamma = 1.8, h = 0.2, a_max = 36.0, theta = 0.7;
-  for (double a : {1.0, 2.0, 5.9}) {
-    const Metric b = rotated_metric(gamma, h, std::sqrt(a), theta);
-    const Metric c = otm::bounded_anisotropy(b, a_max);
-    EXPECT_EQ(c.xx, b.xx);
-    EXPECT_EQ(c.xy, b.xy);
-    EXPECT_EQ(c.yy, b.yy);
-  }
-  double previous = 0.0;
-  for (double a = 1.0; a < 1e8; a *= 1.1) {
-    const Metric b = rotated_metric(gamma, h, std::sqrt(a), theta);
-    const Metric c = otm::bounded_anisotropy(b, a_max);
-    EXPECT_NEAR(c.det(), b.det(), 1e-12 * b.det());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eb(matrix(b)), ec(matrix(c));
-    if (a > 1.0 + 1e-9) {
-      EXPECT_NEAR(std::abs(eb.eigenvectors().col(0).dot(ec.eigenvectors().col(0))), 1.0, 1e-10);
-    }
-    const double bounded = c.anisotropy();
-    EXPECT_LT(bounded, a_max);
-    EXPECT_GE(bounded, previous * (1.0 - 1e-12));  // monotonic
-    EXPECT_LE(bounded, a * (1.0 + 1e-9));
-    previous = bounded;
-  }
-  EXPECT_GT(previous, 0.999 * a_max);  // tends to a_max
-  // The knee at sqrt(a_max) = 6: t' = t and dt'/dt = 1 from both sides, to second order in the
-  // step of the central difference.
-  const auto log_ratio = [&](double t) {
-    const Metric c = otm::bounded_anisotropy(rotated_metric(gamma, h, std::exp(t), theta), a_max);
-    return 0.5 * std::log(c.anisotropy());
-  };
-  const double knee = 0.25 * std::log(a_max), step = 1e-4;
-  EXPECT_NEAR(log_ratio(knee + step), knee + step, 1e-7);
-  EXPECT_NEAR((log_ratio(knee + step) - log_ratio(knee)) / step, 1.0, 1e-4);
-  EXPECT_NEAR((log_ratio(knee) - log_ratio(knee - step)) / step, 1.0, 1e-12);
-}
-
-// The bounded deformation metric of F is (gamma / h^2) (F F^T)^-1 while its ratio is below
-// sqrt(a_max): simple shear to gamma_xy = 0.8 (ratio 4.5) against the dense matrices.
-TEST(LmeMetric, BoundedDeformationMetricIsTheDeformationMetricBelowTheKnee) {
-  const double beta = 45.0, shear = 0.8;
-  Eigen::Matrix2d F;
-  F << 1.0, shear, 0.0, 1.0;
-  const Eigen::Matrix2d B = beta * (F * F.transpose()).inverse();
-  const Metric c = otm::bounded_deformation_metric(beta, 36.0, F(0, 0), F(0, 1), F(1, 0), F(1, 1));
-  EXPECT_NEAR(c.xx, B(0, 0), 1e-12 * beta);
-  EXPECT_NEAR(c.xy, B(0, 1), 1e-12 * beta);
-  EXPECT_NEAR(c.yy, B(1, 1), 1e-12 * beta);
-  // Beyond the knee (gamma_xy = 4, ratio 275): bounded below 36, det B = beta^2 / J^2 kept.
-  F(0, 1) = 4.0;
-  const Metric d = otm::bounded_deformation_metric(beta, 36.0, F(0, 0), F(0, 1), F(1, 0), F(1, 1));
-  EXPECT_LT(d.anisotropy(), 36.0);
-  EXPECT_GT(d.anisotropy(), 20.0);
-  EXPECT_NEAR(d.det(), beta * beta, 1e-10 * beta * beta);
-}
-
 // The elastic metric's size bound (bounded_size): B unchanged while the node cloud's area J and
 // the support's, 1 / sqrt(det B) in units of beta, stay within a factor c of each other; beyond,
 // det B follows J at the bound (s = c or 1 / c), the shape kept, continuously in J.

@@ -4,11 +4,11 @@
 # tests/support/stability_block.hpp (box: smooth walls all round, F = diag(1, lambda_z);
 # loaded: the top loaded by the balancing traction; shear: sides tied, F = [[1, gamma_xy],
 # [0, 1]], 6 x 4 cells), computed by tests/tools/linear_stability_table.cpp (the binary
-# otmsoil_linear_stability next to $otmsoil) for the LME metrics isotropic, deformation,
-# elastic and bounded (a_max 36), gamma 0.8, 1.8 and 4, and three integrations: point (1 point per triangle),
+# otmsoil_linear_stability next to $otmsoil) for the LME metrics isotropic, deformation and
+# elastic, gamma 0.8, 1.8 and 4, and three integrations: point (1 point per triangle),
 # consistent, and point with 4 points per triangle. States: lambda_z = 1.00 ... 0.50 in steps of
 # 0.01, gamma_xy = 0 ... 2.5 in steps of 0.05 (the table shows every 0.05 resp. the usual
-# values; the fine steps locate the thresholds). 108 tool runs, about 150 s of CPU (3.5 min wall
+# values; the fine steps locate the thresholds). 81 tool runs, about 110 s of CPU (3.5 min wall
 # on the loaded 2-core machine).
 #   -> validation/linear_stability.csv, .md, .png (validation/linear_stability.py).
 # Regenerate alone: validation/run_validation.sh build validate 45_linear_stability
@@ -24,7 +24,7 @@ shearing=$(seq -s, 0 0.05 2.5)
   echo "block,metric,integration,gamma,nx,ny,ppt,state,min,max,maxIm"
   for block in box loaded shear; do
     if [[ $block == shear ]]; then states=$shearing cells="6 4"; else states=$compression cells="4 10"; fi
-    for metric in isotropic deformation elastic bounded; do
+    for metric in isotropic deformation elastic; do
       for gamma in 0.8 1.8 4; do
         for setting in "point 1" "consistent 1" "point 4"; do
           read -r integration ppt <<< "$setting"
