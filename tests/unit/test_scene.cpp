@@ -470,6 +470,11 @@ TEST(SceneErrors, OtherRanges) {
     j["lme"] = {{"tolerance", tol}};
     expect_error_at(j, "lme.tolerance", "allowed 0 < tolerance < 1");
   }
+  for (const double ratio : {0.0, 0.9, 1001.0}) {
+    json j = base();
+    j["lme"] = {{"max_size_ratio", ratio}};
+    expect_error_at(j, "lme.max_size_ratio", "allowed 1 <= max_size_ratio <= 1000");
+  }
   json j = base();
   j["solver"] = {{"energy_growth_limit", 1.0}};
   expect_error_at(j, "solver.energy_growth_limit", "allowed energy_growth_limit > 1");
