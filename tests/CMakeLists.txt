@@ -21,6 +21,13 @@ otmsoil_test_executable(otmsoil_unit_tests unit unit)
 # Physics tests: coarse versions of the validation cases (seconds each).
 otmsoil_test_executable(otmsoil_physics_tests physics physics)
 
+# A passing test leaves no scratch directory behind (tests/support/scratch_directory.hpp): run
+# one that makes a scratch directory with TMPDIR pointing at an empty directory, which must stay
+# empty.
+add_test(NAME Tests.PassingTestLeavesNoScratchDirectory
+         COMMAND sh -c "d=$(mktemp -d) && TMPDIR=$d '$<TARGET_FILE:otmsoil_unit_tests>' --gtest_filter=ScratchDirectories.* && test -z \"$(ls -A $d)\" && rmdir $d")
+set_tests_properties(Tests.PassingTestLeavesNoScratchDirectory PROPERTIES LABELS unit)
+
 # The ParaView output of a short, coarse run of the default scene (the embankment) opens with VTK's own reader
 # (Debian's python3-vtk9, hence /usr/bin/python3).
 set(OTMSOIL_PVD_DIR ${CMAKE_BINARY_DIR}/test_output/pvd)
