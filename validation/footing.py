@@ -42,6 +42,18 @@ interpolated in settlement), (R_foot + R_base) / R_foot) and prints one JSON doc
                                      longer carries a load to compare it with
   cases.<CASE>.pressure_at / pore_pressure_at   q and the mean p under the footing at s/B = 0.1
                                      ... 0.5 (q: mean over s/B +- 0.01; p: interpolated)
+  cases.<CASE>.largest_load_drop     the largest fall of q below its largest value so far, over
+                                     s/B in [0.05, 0.52], relative to that value (q averaged over
+                                     windows of 0.005 B first, so that single-sample ringing does
+                                     not count), and largest_load_drop_s_over_B where it is reached:
+                                     a sudden local failure beside the footing edge shows as a
+                                     drop of several per cent
+  cases.<CASE>.edge_x_at             the current x of the node starting at the footing's edge
+                                     (B/2, 5) at s/B = 0.1 ... 0.5 (from the node VTU frames,
+                                     interpolated in settlement): the half-width over which the
+                                     footing's nodes carry the load. Under a smooth footing the
+                                     soil slides inwards and takes the edge node with it, while q
+                                     is still the force over B/2
   prandtl (with --prandtl): q_u, the limit pressure's relative error, pass within +15% / -5%
   ordering (with several cases named psi_*): reaction and pore-pressure ordering over psi.
 """
@@ -141,6 +153,20 @@ def read_frames(run_dir, spacing):
     return frames
 
 
+def read_edge_x(run_dir):
+    """[(time, current x)] of the node starting at the footing's edge (B/2, PLATE), from the node
+    VTU frames ([] without them)."""
+    if not os.path.exists(f"{run_dir}/nodes.pvd"):
+        return []
+    history = []
+    for time, path in vtu_frames.read_frames(run_dir, "nodes"):
+        xyz, fields = vtu_frames.read_points(path)
+        start = xyz[:, :2] - fields["u"][:, :2]
+        edge = int(np.argmin(np.hypot(start[:, 0] - HALF_WIDTH, start[:, 1] - PLATE)))
+        history.append((time, float(xyz[edge, 0])))
+    return history
+
+
 def analyse(case, run_dir, out_dir, spacing):
     pr = read_probes(run_dir)
     t = pr["time"]
@@ -164,6 +190,21 @@ def analyse(case, run_dir, out_dir, spacing):
     collapsed = np.nonzero((q < 0.5 * running_max) & (s / B >= 0.05))[0]
     collapse_s = float(s[collapsed[0]]) if collapsed.size else None
     result["collapse_s_over_B"] = collapse_s / B if collapse_s is not None else None
+
+    centres, q_binned = binned(s, q, 0.005 * B)
+    considered = (centres / B >= 0.05) & (centres / B <= 0.52)
+    if considered.any():
+        q_seen = np.maximum.accumulate(q_binned)
+        drop = np.where(considered, (q_seen - q_binned) / np.where(q_seen > 0, q_seen, 1.0), 0.0)
+        worst_drop = int(np.argmax(drop))
+        result["largest_load_drop"] = float(drop[worst_drop])
+        result["largest_load_drop_s_over_B"] = (float(centres[worst_drop] / B)
+                                                if drop[worst_drop] > 0 else None)
+    edge_x = read_edge_x(run_dir)
+    if edge_x:
+        edge_s = np.interp([e[0] for e in edge_x], t, s)
+        result["edge_x_at"] = {str(x): float(np.interp(x * B, edge_s, [e[1] for e in edge_x]))
+                               for x in SETTLEMENTS}
 
     frames = read_frames(run_dir, spacing)
     frame_s = np.array([np.interp(f["time"], t, s) for f in frames])

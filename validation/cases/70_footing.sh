@@ -10,7 +10,9 @@
 # nodes in its support uses the reconnect fallback (lme.hpp; summary.json
 # lme_extended_point_steps, a row per drained run), and the time step follows the growing LME
 # gradients there, which may not fall below 0.1 of the first step's (a row; README "Guards that
-# report").
+# report"). Each drained run also prints where its footing edge node has moved by s/B = 0.5
+# (a smooth footing loses width as the soil under it slides inwards) and the largest sudden
+# fall of q (a local failure beside the edge).
 # The contractant psi = -10 case collapses near s/B = 0.5 (the soil under the footing reaches
 # the cone's apex, where the pore pressure carries the load, and q falls below half its peak):
 # the surface pore pressure rows cover the loading up to that collapse, over the largest
@@ -49,6 +51,10 @@ footing_drained() {  # spacing
   row_min "$label" "smallest dt / first dt" \
     "$($py -c "import json; print('%.4g' % json.load(open('$summary'))['dt_smallest_fraction'])")" 0.1 $((t1 - t0))
   echo "$label: $($py -c "import json; print(json.load(open('$summary'))['lme_extended_point_steps'])") point-steps on the reconnect fallback"
+  $py -c "import json,sys; c=json.loads(sys.argv[1])['cases']['drained_h$tag']
+at = c['largest_load_drop_s_over_B']
+print('$label: footing edge node at x = %.3f m at s/B = 0.5 (B/2 = 0.5 m); largest fall of q below its running maximum %.2f%%%s'
+      % (c['edge_x_at']['0.5'], 100 * c['largest_load_drop'], ' at s/B = %.3f' % at if at is not None else ''))" "$json"
   drained_q+=("$($py -c "import json,sys; print(json.loads(sys.argv[1])['cases']['drained_h$tag']['limit_pressure'] / 1e3)" "$json")")
 }
 
