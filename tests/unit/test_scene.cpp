@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <vector>
 
 #include "../support/column_scene.hpp"
+#include "../support/scratch_directory.hpp"
 #include "core/state.hpp"
 #include "scene/scene.hpp"
 
@@ -283,8 +283,7 @@ TEST(SceneParse, ClockwisePolygonIsReversedWithItsEdgeNames) {
 
 TEST(SceneParse, MeshFileIsResolvedRelativeToTheScene) {
   namespace fs = std::filesystem;
-  const fs::path dir =
-      fs::temp_directory_path() / ("otmsoil_scene_test_" + std::to_string(::getpid()));
+  const fs::path dir = otm::test::scratch_directory();
   fs::create_directories(dir / "meshes");
   std::ofstream(dir / "meshes" / "body.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   json j = base();
@@ -298,7 +297,6 @@ TEST(SceneParse, MeshFileIsResolvedRelativeToTheScene) {
   EXPECT_EQ(s.geometry.type, otm::GeometrySpec::Type::mesh_file);
   EXPECT_TRUE(fs::equivalent(s.geometry.mesh_file, dir / "meshes" / "body.msh"));
   EXPECT_EQ(s.name, "scene");
-  fs::remove_all(dir);
 }
 
 // --------------------------------------------------------------------------------------------
