@@ -158,11 +158,12 @@ def read_edge_x(run_dir):
     VTU frames ([] without them)."""
     if not os.path.exists(f"{run_dir}/nodes.pvd"):
         return []
-    history = []
+    history, edge = [], None
     for time, path in vtu_frames.read_frames(run_dir, "nodes"):
         xyz, fields = vtu_frames.read_points(path)
-        start = xyz[:, :2] - fields["u"][:, :2]
-        edge = int(np.argmin(np.hypot(start[:, 0] - HALF_WIDTH, start[:, 1] - PLATE)))
+        if edge is None:  # the nodes keep their numbering from frame to frame
+            start = xyz[:, :2] - fields["u"][:, :2]
+            edge = int(np.argmin(np.hypot(start[:, 0] - HALF_WIDTH, start[:, 1] - PLATE)))
         history.append((time, float(xyz[edge, 0])))
     return history
 
