@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "core/format.hpp"
+
 namespace otm {
 
 void Nodes::resize(std::size_t n) {
@@ -116,6 +118,10 @@ void Points::resize(std::size_t n) {
     a->assign(n, 1.0);
   }
   return_mode.assign(n, 0);
+}
+
+std::string point_label(const Points& points, std::size_t p) {
+  return format("material point %zu at (%.6g, %.6g)", p, points.x[p], points.y[p]);
 }
 
 }  // namespace otm

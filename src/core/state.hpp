@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace otm {
@@ -92,5 +93,8 @@ struct Points {
   std::vector<const Array*> arrays() const;
   std::vector<Array*> arrays();
 };
+
+// "material point P at (x, y)" at its current position, for messages.
+std::string point_label(const Points& points, std::size_t p);
 
 }  // namespace otm

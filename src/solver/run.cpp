@@ -243,21 +243,19 @@ class TimeLoop {
       if (const auto closed = m_.settings.dry ? std::nullopt : closed_pores(s.points)) {
         const std::size_t p = *closed;
         unstable(
-            format("material point %zu at (%.6g, %.6g) has compacted to the solid's "
-                   "compaction point: porosity n = 1 - (1 - n0) / J = %.3g at J = %.6g "
-                   "(n0 = %.3g), and a saturated mixture has no state beyond n = 0 (README "
-                   "\"Guards that report\")",
-                   p, s.points.x[p], s.points.y[p], s.points.porosity[p], s.points.J[p],
+            format("%s has compacted to the solid's compaction point: porosity n = 1 - (1 - "
+                   "n0) / J = %.3g at J = %.6g (n0 = %.3g), and a saturated mixture has no state "
+                   "beyond n = 0 (README \"Guards that report\")",
+                   point_label(s.points, p).c_str(), s.points.porosity[p], s.points.J[p],
                    s.points.porosity0[p]));
       }
       if (const auto alarm = detector_.check(m_.scratch.delta_ln_J)) {
         const std::size_t p = alarm->point;
         unstable(
-            format("local instability at material point %zu at (%.6g, %.6g), J = %.4g, porosity "
-                   "%.3g: its volume changed by |d ln J| = %.3g in this step, for %d steps beyond "
-                   "%g times its rms %.3g of the steps before plus %g (README \"Guards that "
-                   "report\")",
-                   p, s.points.x[p], s.points.y[p], s.points.J[p], s.points.porosity[p],
+            format("local instability at %s, J = %.4g, porosity %.3g: its volume changed by "
+                   "|d ln J| = %.3g in this step, for %d steps beyond %g times its rms %.3g of "
+                   "the steps before plus %g (README \"Guards that report\")",
+                   point_label(s.points, p).c_str(), s.points.J[p], s.points.porosity[p],
                    alarm->value, InstabilityDetector::kPersistence, InstabilityDetector::kFactor,
                    alarm->scale, InstabilityDetector::kFloor));
       }

@@ -92,21 +92,18 @@ double TimeStepController::next(const Model& m) {
   // Formatted only for the messages below, not every step.
   const auto stiffest_point = [&] {
     return stiffest < 0 ? std::string("no point")
-                        : format("material point %d at (%.6g, %.6g)", stiffest,
-                                 s.points.x[stiffest], s.points.y[stiffest]);
+                        : point_label(s.points, static_cast<std::size_t>(stiffest));
   };
   if (!(free_dt >= kSmallestDtFraction * first_dt_)) {
     // In a saturated run the pores closing (Q = K_w / n without bound) stiffen it as well.
     const std::optional<std::size_t> compacted =
         m.settings.dry ? std::nullopt : most_compacted(s.points);
     const std::string porosity =
-        compacted ? format(
-                        "; the smallest porosity is n = %.3g (J = %.6g, n0 = %.3g), at "
-                        "material point %zu at (%.6g, %.6g)",
-                        s.points.porosity[*compacted], s.points.J[*compacted],
-                        s.points.porosity0[*compacted], *compacted, s.points.x[*compacted],
-                        s.points.y[*compacted])
-                  : std::string();
+        compacted
+            ? format("; the smallest porosity is n = %.3g (J = %.6g, n0 = %.3g), at %s",
+                     s.points.porosity[*compacted], s.points.J[*compacted],
+                     s.points.porosity0[*compacted], point_label(s.points, *compacted).c_str())
+            : std::string();
     throw Unstable(unstable_message(
         s, format("the time step fell below %g of the first step's %.6g s; the largest LME "
                   "gradients (tr J^-1) are at %s%s",
