@@ -31,6 +31,8 @@ footing_run() {  # row-label scene --out dir [otmsoil options]
 }
 
 drained_q=()  # q(s/B = 0.5) [kPa] of the drained runs, in the order of their spacings
+drained_q03=()  # q(s/B = 0.3) and q(s/B = 0.4) [kPa] likewise, for the printed convergence
+drained_q04=()
 footing_drained() {  # spacing
   local spacing=$1 t0 t1 label="Footing drained (h = $1)" tag=${1/./}
   t0=$(date +%s)
@@ -56,6 +58,21 @@ at = c['largest_load_drop_s_over_B']
 print('$label: footing edge node at x = %.3f m at s/B = 0.5 (B/2 = 0.5 m); largest fall of q below its running maximum %.2f%%%s'
       % (c['edge_x_at']['0.5'], 100 * c['largest_load_drop'], ' at s/B = %.3f' % at if at is not None else ''))" "$json"
   drained_q+=("$($py -c "import json,sys; print(json.loads(sys.argv[1])['cases']['drained_h$tag']['limit_pressure'] / 1e3)" "$json")")
+  drained_q03+=("$($py -c "import json,sys; print(json.loads(sys.argv[1])['cases']['drained_h$tag']['pressure_at']['0.3'] / 1e3)" "$json")")
+  drained_q04+=("$($py -c "import json,sys; print(json.loads(sys.argv[1])['cases']['drained_h$tag']['pressure_at']['0.4'] / 1e3)" "$json")")
+}
+
+# Convergence in h of three values q at h = 0.2, 0.1, 0.05 [kPa], as JSON: the two
+# differences, their ratio, the observed order p and the Richardson extrapolation
+# q_R = q_h + (q_h - q_2h) / (2^p - 1) (NaN unless the differences shrink).
+convergence() {
+  $py -c "import json, math, sys
+q = [float(v) for v in sys.argv[1:]]
+d1, d2 = q[1] - q[0], q[2] - q[1]
+ratio = abs(d2 / d1)
+p = -math.log(ratio, 2) if 0 < ratio < 1 else float('nan')
+qr = q[2] + d2 / (2**p - 1) if p == p else float('nan')
+print(json.dumps({'q': q, 'differences': [d1, d2], 'ratio': ratio, 'order': p, 'richardson': qr}))" "$@"
 }
 
 footing_saturated() {  # label spacing run-suffix [extra otmsoil options]
@@ -97,16 +114,12 @@ footing_drained 0.1
 footing_saturated "h = 0.2, 5 x rate and k" 0.2 fast "${fast_footing[@]}"
 if [[ $tier == full ]]; then
   footing_drained 0.05
-  # Convergence in h: q at h = 0.2, 0.1, 0.05; the observed order p from the two differences
-  # and the Richardson extrapolation q_R = q_h + (q_h - q_2h) / (2^p - 1).
-  conv=$($py -c "import json, math, sys
-q = [float(v) for v in sys.argv[1:]]
-d1, d2 = q[1] - q[0], q[2] - q[1]
-ratio = abs(d2 / d1)
-p = -math.log(ratio, 2) if 0 < ratio < 1 else float('nan')
-qr = q[2] + d2 / (2**p - 1) if p == p else float('nan')
-print(json.dumps({'q': q, 'differences': [d1, d2], 'ratio': ratio, 'order': p, 'richardson': qr}))" "${drained_q[@]}")
+  # Convergence in h of q(s/B = 0.5) (the rows), and printed beside it that of q(s/B = 0.3) and
+  # q(s/B = 0.4): up to where the curves converge.
+  conv=$(convergence "${drained_q[@]}")
   echo "drained footing convergence: $conv"
+  echo "drained footing convergence of q(s/B = 0.3): $(convergence "${drained_q03[@]}")"
+  echo "drained footing convergence of q(s/B = 0.4): $(convergence "${drained_q04[@]}")"
   row "Footing drained (h = 0.2, 0.1, 0.05)" "abs(q_0.05 - q_0.1) / abs(q_0.1 - q_0.2) (below 1: converging)" \
     "$(json_get "$conv" ratio)" 1 0
   row "Footing drained (h = 0.2, 0.1, 0.05)" "Richardson q / 1483.5 kPa - 1.05, absolute" \
