@@ -57,9 +57,12 @@ footing_drained() {  # spacing
 at = c['largest_load_drop_s_over_B']
 print('$label: footing edge node at x = %.3f m at s/B = 0.5 (B/2 = 0.5 m); largest fall of q below its running maximum %.2f%%%s'
       % (c['edge_x_at']['0.5'], 100 * c['largest_load_drop'], ' at s/B = %.3f' % at if at is not None else ''))" "$json"
-  drained_q+=("$($py -c "import json,sys; print(json.loads(sys.argv[1])['cases']['drained_h$tag']['limit_pressure'] / 1e3)" "$json")")
-  drained_q03+=("$($py -c "import json,sys; print(json.loads(sys.argv[1])['cases']['drained_h$tag']['pressure_at']['0.3'] / 1e3)" "$json")")
-  drained_q04+=("$($py -c "import json,sys; print(json.loads(sys.argv[1])['cases']['drained_h$tag']['pressure_at']['0.4'] / 1e3)" "$json")")
+  local q05 q03 q04
+  read -r q05 q03 q04 < <($py -c "import json,sys; c=json.loads(sys.argv[1])['cases']['drained_h$tag']
+print(c['limit_pressure'] / 1e3, c['pressure_at']['0.3'] / 1e3, c['pressure_at']['0.4'] / 1e3)" "$json")
+  drained_q+=("$q05")
+  drained_q03+=("$q03")
+  drained_q04+=("$q04")
 }
 
 # Convergence in h of three values q at h = 0.2, 0.1, 0.05 [kPa], as JSON: the two
@@ -69,7 +72,7 @@ convergence() {
   $py -c "import json, math, sys
 q = [float(v) for v in sys.argv[1:]]
 d1, d2 = q[1] - q[0], q[2] - q[1]
-ratio = abs(d2 / d1)
+ratio = abs(d2 / d1) if d1 else float('inf')
 p = -math.log(ratio, 2) if 0 < ratio < 1 else float('nan')
 qr = q[2] + d2 / (2**p - 1) if p == p else float('nan')
 print(json.dumps({'q': q, 'differences': [d1, d2], 'ratio': ratio, 'order': p, 'richardson': qr}))" "$@"
