@@ -3,7 +3,10 @@ include(GoogleTest)
 
 # One GoogleTest executable per folder. Every test runs with one OpenMP thread: ctest runs
 # tests side by side, and spinning OpenMP threads on an oversubscribed machine slow everything
-# down. Tests that compare thread counts set them themselves.
+# down. Tests that compare thread counts set them themselves, and their names match
+# OTMSOIL_TWO_THREAD_TESTS (a GoogleTest filter); ctest gives each of them two processors, so
+# that `ctest -j 2` runs it alone. Two of them side by side took 60-320 s instead of about 15.
+set(OTMSOIL_TWO_THREAD_TESTS "Resume.*:Determinism.*:*Thread*")
 function(otmsoil_test_executable name folder label)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
   add_executable(${name} ${sources})
@@ -12,7 +15,11 @@ function(otmsoil_test_executable name folder label)
   target_compile_definitions(${name} PRIVATE
     OTMSOIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OTMSOIL_BINARY="$<TARGET_FILE:otmsoil>")
   add_dependencies(${name} otmsoil)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
+  gtest_discover_tests(${name} TEST_FILTER "-${OTMSOIL_TWO_THREAD_TESTS}"
+                       PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
+                       DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_FILTER "${OTMSOIL_TWO_THREAD_TESTS}"
+                       PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1 PROCESSORS 2
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
