@@ -162,9 +162,10 @@ GeostaticSummary settle(Model& m, const Scene& scene, bool progress) {
     initialise(stage);
     CriticalTimeStep critical;
     critical.estimate(stage, kPowerIterations);
-    auto choose_dt = [&] {
-      return scene.time.dt ? *scene.time.dt : scene.time.cfl * critical.last();
-    };
+    // The stage is explicit. time.dt fixes its step only in an explicit run: in an implicit
+    // one it is Newton's step, many explicit critical steps long.
+    const bool fixed_dt = scene.time.dt && scene.solver.scheme == SolverSpec::Scheme::explicit_;
+    auto choose_dt = [&] { return fixed_dt ? *scene.time.dt : scene.time.cfl * critical.last(); };
     double dt = choose_dt();
     PhaseSeconds seconds{};
     const State& state = stage.state;

@@ -192,6 +192,29 @@ TEST(Geostatic, LevelLayerStaysStillInTheDynamicContinuation) {
   EXPECT_LT(largest_excess, 1e-3 * kRhoW * kG * 10.0);
 }
 
+// The damped settling is explicit in an implicit run too: time.dt is then Newton's step (here
+// 0.05 s, about 20 explicit critical steps), and the stage must keep to its own critical step.
+// Measured before the fix: the main job implicit at dt = 0.005 s stopped in its settling at
+// step 8 with a point thrown out of the mesh.
+TEST(Geostatic, DampedSettlingOfAnImplicitRunKeepsToTheExplicitCriticalStep) {
+  json j = level_layer();
+  j["time"]["end"] = 0.1;
+  auto settle_with = [&](const json& scene_json, const std::string& name) {
+    const std::string dir = test::temp_dir(name);
+    const RunResult r = test::run_quiet(test::scene_from(scene_json, name), dir);
+    EXPECT_EQ(r.status, "completed") << name << ": " << r.message;
+    return test::read_json(dir + "/summary.json")["initial_state"];
+  };
+  const json explicit_stage = settle_with(j, "settle_explicit");
+  j["solver"] = {{"scheme", "implicit"}};
+  j["time"]["dt"] = 0.05;
+  const json implicit_stage = settle_with(j, "settle_implicit");
+  EXPECT_TRUE(implicit_stage["converged"].get<bool>());
+  EXPECT_LT(implicit_stage["dt"].get<double>(), 0.05 / 10);
+  EXPECT_EQ(implicit_stage["dt"].get<double>(), explicit_stage["dt"].get<double>());
+  EXPECT_EQ(implicit_stage["settling_steps"], explicit_stage["settling_steps"]);
+}
+
 // The energy balance of a geostatic-then-dynamic run (summary.json energy): the level layer
 // loaded on top after the stage consolidates and compacts under the hydrostatic p0, whose
 // internal force p0 V grad N (in both momentum equations) then does work that is neither
