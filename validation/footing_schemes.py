@@ -5,13 +5,14 @@ the velocity fields of two runs side by side at one settlement (the seed's slide
 Explicit scheme: 5 mm/s, comparison between velocities").
 
 usage: /usr/bin/python3 validation/footing_schemes.py --out DIR --png FILE [--spacing H]
+           [--names A,B] [--up-to S_OVER_B]
            [--fields-png FILE --fields-at S_OVER_B --vtu-prefix PREFIX]
            --pair LABEL:RUN_A:RUN_B [--pair ...]
 
 Per pair (A the one compared, B the reference) it prints in one JSON document, under
 pairs.<LABEL>:
   q_a, q_b                   q at s/B = 0.1 ... 0.5 (validation/footing.py pressure_at) [Pa]
-  difference                 (q_a - q_b) / q_b at each s/B
+  difference                 (q_a - q_b) / q_b at each s/B up to --up-to (default 0.5)
   fall_a, fall_b             the first s/B where q falls by more than 1% below its largest value
                              so far (footing.py largest_load_drop, on windows of 0.005 B), or null
   max_difference             the largest |difference| over the s/B below both falls
@@ -69,7 +70,7 @@ def wall_seconds(run_dir):
         return json.load(f)["wall_seconds"]
 
 
-def compare(label, a, b, out_dir, spacing):
+def compare(label, a, b, out_dir, spacing, up_to=0.5):
     ra, sa, qa, _ = footing.analyse(f"{label}_a", a, out_dir, spacing)
     rb, sb, qb, _ = footing.analyse(f"{label}_b", b, out_dir, spacing)
     fa, fb = first_fall(sa, qa), first_fall(sb, qb)
@@ -79,12 +80,13 @@ def compare(label, a, b, out_dir, spacing):
               "p_a": ra.get("pore_pressure_at"), "p_b": rb.get("pore_pressure_at"),
               "p_difference_over_q": {}}
     worst = 0.0
-    for x in SETTLEMENTS:
+    for x in (x for x in SETTLEMENTS if x <= up_to + 1e-9):
         k = str(x)
         d = (ra["pressure_at"][k] - rb["pressure_at"][k]) / rb["pressure_at"][k]
         result["difference"][k] = d
         if x + 0.01 < limit:
-            worst = max(worst, abs(d))
+            # A settlement without samples (NaN) must not pass as a zero difference.
+            worst = max(worst, abs(d)) if math.isfinite(d) else math.nan
         if result["p_a"] and result["p_b"]:
             result["p_difference_over_q"][k] = (result["p_a"][k] - result["p_b"][k]) / rb["pressure_at"][k]
     result["max_difference"] = worst
@@ -137,6 +139,9 @@ def main():
     ap.add_argument("--png", required=True)
     ap.add_argument("--spacing", type=float)
     ap.add_argument("--pair", action="append", required=True)
+    ap.add_argument("--names", default="A,B", help="the legend's names of runs A and B")
+    ap.add_argument("--up-to", type=float, default=0.5,
+                    help="compare at the settlements s/B <= this (runs that stop earlier)")
     ap.add_argument("--fields-png")
     ap.add_argument("--fields-at", type=float, default=0.3)
     ap.add_argument("--vtu-prefix")
@@ -144,19 +149,20 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     out = {"pairs": {}}
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    name_a, name_b = args.names.split(",")
     for spec in args.pair:
         label, a, b = spec.split(":")
-        result, (sa, qa), (sb, qb) = compare(label, a, b, args.out, args.spacing)
+        result, (sa, qa), (sb, qb) = compare(label, a, b, args.out, args.spacing, args.up_to)
         out["pairs"][label] = result
-        line = axes[0].plot(sb / footing.B, qb / 1e3, "-", lw=1.2, label=f"{label}: B")[0]
+        line = axes[0].plot(sb / footing.B, qb / 1e3, "-", lw=1.2, label=f"{label}: {name_b}")[0]
         axes[0].plot(sa / footing.B, qa / 1e3, "--", lw=1.2, color=line.get_color(),
-                     label=f"{label}: A")
+                     label=f"{label}: {name_a}")
         if result["p_a"] and result["p_b"]:
             xs = list(SETTLEMENTS)
             axes[1].plot(xs, [result["p_b"][str(x)] / 1e3 for x in xs], "o-",
-                         color=line.get_color(), label=f"{label}: B")
+                         color=line.get_color(), label=f"{label}: {name_b}")
             axes[1].plot(xs, [result["p_a"][str(x)] / 1e3 for x in xs], "s--",
-                         color=line.get_color(), label=f"{label}: A")
+                         color=line.get_color(), label=f"{label}: {name_a}")
     axes[0].set_xlabel("s/B")
     axes[0].set_ylabel("q [kPa]")
     axes[0].set_xlim(0, 0.53)
