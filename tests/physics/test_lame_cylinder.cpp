@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "support/physics_util.hpp"
+#include "support/undrained_strip.hpp"
 
 using namespace otm;
 
@@ -99,21 +100,10 @@ Ring run_ring(const std::string& option, const std::string& name) {
     }
     ring.inner_over_lame = sum / count / lame_inner_displacement(Q);
     const Points& p = m.state.points;
-    const double radius2 = 1.5 * 1.5 * h * h;
-    double deviation2 = 0.0, value2 = 0.0, mean = 0.0;
-    for (std::size_t i = 0; i < p.count; ++i) {
-      double local = 0.0;
-      int near = 0;
-      for (std::size_t j = 0; j < p.count; ++j) {
-        const double dx = p.x0[j] - p.x0[i], dy = p.y0[j] - p.y0[i];
-        if (j != i && dx * dx + dy * dy <= radius2) local += p.pore_pressure[j], ++near;
-      }
-      local = near > 0 ? local / near : p.pore_pressure[i];
-      deviation2 += (p.pore_pressure[i] - local) * (p.pore_pressure[i] - local);
-      value2 += p.pore_pressure[i] * p.pore_pressure[i];
+    double mean = 0.0;
+    for (std::size_t i = 0; i < p.count; ++i)
       mean += p.pore_pressure[i] / static_cast<double>(p.count);
-    }
-    ring.checkerboard = std::sqrt(deviation2 / value2);
+    ring.checkerboard = test::checkerboard_indicator(p, h);
     ring.mean_pressure_over_lame = mean / lame_pressure(Q);
   };
   const RunResult r = test::run_quiet(scene, test::temp_dir(name), observer);

@@ -2,9 +2,12 @@
 // (schemes/implicit/frozen_step.hpp), at an iterate that varies from node to node.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "schemes/implicit/frozen_step.hpp"
@@ -67,6 +70,17 @@ TangentCheck check_frozen_tangent(const FrozenStep& step, Eigen::VectorXd x, dou
 inline TangentCheck check_frozen_tangent(const FrozenStep& step, const Eigen::VectorXd& x,
                                          double h) {
   return check_frozen_tangent(step, x, h, [](Eigen::Index, const Eigen::VectorXd&) {});
+}
+
+// The check at frozen_iterate(nodes, h, per_node): the tangent must not vanish and must match
+// the differences to 1e-6 of its largest entry; prints the figure.
+inline void expect_frozen_tangent_matches(const FrozenStep& step, const Nodes& nodes, double h,
+                                          int per_node) {
+  const TangentCheck check = check_frozen_tangent(step, frozen_iterate(nodes, h, per_node), h);
+  ASSERT_GT(check.largest_entry, 0.0);
+  EXPECT_LT(check.relative_error, 1e-6) << "largest entry " << check.largest_entry;
+  std::printf("  tangent vs central differences: max |K - K_fd| / max |K| = %.2e\n",
+              check.relative_error);
 }
 
 }  // namespace otm::test

@@ -116,12 +116,7 @@ void expect_tangent_matches_differences(SoilSpec::Model model, bool dry,
   const int per = dofs_per_node(step);
   ASSERT_EQ(per, dynamic ? dofs_per_node(m.settings) : 2);
   const double h = m.settings.lme.spacing;
-  const test::TangentCheck check =
-      test::check_frozen_tangent(step, test::frozen_iterate(m.state.nodes, h, per), h);
-  ASSERT_GT(check.largest_entry, 0.0);
-  EXPECT_LT(check.relative_error, 1e-6) << "largest entry " << check.largest_entry;
-  std::printf("  tangent vs central differences: max |K - K_fd| / max |K| = %.2e\n",
-              check.relative_error);
+  test::expect_frozen_tangent_matches(step, m.state.nodes, h, per);
 }
 
 }  // namespace
