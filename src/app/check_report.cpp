@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/drainage_path.hpp"
+#include "app/initial_stress_report.hpp"
 #include "app/run.hpp"
 #include "app/scheme_advice.hpp"
 #include "core/format.hpp"
@@ -188,6 +189,7 @@ std::string check_report(const Scene& scene, bool with_scheme_advice) {
     line("alpha dt", d.drag_rate * dt, "");
   }
   line("steps to time.end", std::ceil(scene.time.end / dt), "");
+  if (scene.initial_effective_stress) out << initial_stress_report(scene, m, mesh);
   if (scene.has_water) out << pore_pressure_report(scene, d, m.settings.lme.spacing, dt);
   // Last: it advances the model by a few explicit steps to time them.
   if (with_scheme_advice) out << scheme_advice_report(scene, d, m, dt_crit, drainage);

@@ -56,5 +56,10 @@ OutputSpec parse_output(const json* j, const Loc& loc, const Body& body, double 
 // read_initial_state.cpp: checks against the blocks read before (soil, water, gravity) and
 // whether the scene has the key "initial".
 GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s, bool has_initial);
+// "initial": {"effective_stress": [sxx, syy, szz]} (Pa, tension positive): needs a state-based
+// soil model. Whether the stress lies inside the yield surface is checked where the material is
+// built (step/model.cpp).
+std::array<double, 3> parse_initial_effective_stress(const json& j, const Loc& loc,
+                                                     SoilSpec::Model model);
 
 }  // namespace otm::scene_reader

@@ -1,7 +1,31 @@
-// The initial_state block: the geostatic stage and its settling.
+// The initial_state block (the geostatic stage and its settling) and the initial effective
+// stress of the initial block.
 #include "scene/block_readers.hpp"
 
 namespace otm::scene_reader {
+
+namespace {
+
+bool is_state_based(SoilSpec::Model model) {
+  return model == SoilSpec::Model::hencky || model == SoilSpec::Model::drucker_prager;
+}
+
+}  // namespace
+
+std::array<double, 3> parse_initial_effective_stress(const json& j, const Loc& loc,
+                                                     SoilSpec::Model model) {
+  if (!j.is_array() || j.size() != 3) {
+    if (j.is_array())
+      loc.fail(j, "has " + std::to_string(j.size()) + " entries; expected [sxx, syy, szz]");
+    wrong_type(j, loc, "an array [sxx, syy, szz] (Pa)");
+  }
+  if (!is_state_based(model))
+    loc.fail(j,
+             "needs a state-based soil model (the stress is held by the elastic state b^e); "
+             "soil.model \"neo_hookean_compaction\" and \"hencky_cauchy\" are total models; "
+             "allowed soil.model \"hencky\" or \"drucker_prager\"");
+  return {to_number(j[0], loc / 0), to_number(j[1], loc / 1), to_number(j[2], loc / 2)};
+}
 
 // "initial_state": {"type": "geostatic", ...} (reference §5). Needs a state-based soil model
 // and vertical gravity, and excludes "initial". settling.method "static" solves it with the
@@ -13,8 +37,7 @@ GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s,
   peek_enum(j, loc, "type", kTypes);
   Obj o(j, loc, {"type", "water_table", "K0", "settling"}, "for type \"geostatic\"");
   const json& type = o.get("type");
-  if (s.soil.model == SoilSpec::Model::neo_hookean_compaction ||
-      s.soil.model == SoilSpec::Model::hencky_cauchy)
+  if (!is_state_based(s.soil.model))
     o.at("type").fail(type,
                       "needs a state-based soil model (the stress is kept when the displacements "
                       "are reset); soil.model \"neo_hookean_compaction\" and \"hencky_cauchy\" "
@@ -29,7 +52,8 @@ GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s,
   if (has_initial)
     o.at("type").fail(type,
                       "conflicts with the key \"initial\" (the geostatic stage sets the pore "
-                      "pressure); allowed only one of initial, initial_state");
+                      "pressure and the effective stress); allowed only one of initial, "
+                      "initial_state");
   GeostaticSpec g;
   g.water_table = o.number("water_table");
   g.K0 = o.optional_number("K0");

@@ -121,12 +121,15 @@ Scene build_scene(const json& root, const std::string& file) {
     s.base_acceleration = base;
   }
   if (const json* v = o.find("initial")) {
-    Obj i(*v, o.at("initial"), {"pore_pressure"});
+    Obj i(*v, o.at("initial"), {"pore_pressure", "effective_stress"});
     s.initial_pore_pressure = i.number_or("pore_pressure", 0.0);
     if (!s.has_water && s.initial_pore_pressure != 0.0)
       i.at("pore_pressure")
           .fail(fmt(s.initial_pore_pressure) +
                 " is not allowed in a dry scene (no \"water\" block); allowed 0");
+    if (const json* stress = i.find("effective_stress"))
+      s.initial_effective_stress =
+          parse_initial_effective_stress(*stress, i.at("effective_stress"), s.soil.model);
     i.finish();
   }
   if (const json* v = o.find("initial_state"))

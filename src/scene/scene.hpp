@@ -227,7 +227,10 @@ struct Scene {
   WaterSpec water;
   std::array<double, 2> gravity{0.0, 0.0};  // [m/s^2]
   std::optional<BaseAccelerationSpec> base_acceleration;
-  double initial_pore_pressure = 0.0;      // p_w0 [Pa]
+  double initial_pore_pressure = 0.0;  // p_w0 [Pa]
+  // "initial": {"effective_stress": [sxx, syy, szz]}: a uniform initial effective Cauchy
+  // stress sigma' (tension positive) [Pa], for state-based soil models; no shear component.
+  std::optional<std::array<double, 3>> initial_effective_stress;
   std::optional<GeostaticSpec> geostatic;  // "initial_state": {"type": "geostatic", ...}
   std::map<std::string, BoundarySpec> boundaries;
   // Tied boundary pairs: each node of the first moves with the node of the second at the

@@ -84,6 +84,30 @@ double drag_gamma(SolverSpec::Drag drag) {
   return 0.5;
 }
 
+// "initial.effective_stress": every point's elastic state b^e holds the uniform stress (J = 1,
+// so Kirchhoff and Cauchy agree), and the elastic metric's reference follows it, as the
+// geostatic stage's reset does. A Drucker-Prager start outside the cone is bad input.
+void apply_initial_effective_stress(Points& p, const Material& material, const Scene& scene,
+                                    const LmeSettings& lme) {
+  const std::array<double, 3>& s = *scene.initial_effective_stress;
+  if (const auto* dp = std::get_if<DruckerPrager>(&material)) {
+    const double yield = dp->yield(s, dp->c0);
+    if (yield > 1e-12 * (std::abs(s[0]) + std::abs(s[1]) + std::abs(s[2]) + dp->c0)) {
+      std::ostringstream m;
+      m << scene.file << ": initial.effective_stress: [" << s[0] << ", " << s[1] << ", " << s[2]
+        << "] lies outside the yield surface of soil.cohesion " << dp->c0 << " Pa (yield function "
+        << yield << " Pa > 0); allowed a stress on or inside the Drucker-Prager cone";
+      throw SceneError(m.str());
+    }
+  }
+  const SymTensor b = elastic_b_for_stress(material, {s[0], s[1], s[2], 0.0});
+  p.be_xx.assign(p.count, b.xx);
+  p.be_yy.assign(p.count, b.yy);
+  p.be_zz.assign(p.count, b.zz);
+  p.be_xy.assign(p.count, b.xy);
+  reset_metric(p, lme);
+}
+
 }  // namespace
 
 Model build_model(const Scene& scene, const Discretisation& mesh) {
@@ -134,6 +158,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.settings.water_density = water_density;
   if (const auto* dp = std::get_if<DruckerPrager>(&m.settings.material))
     p.cohesion.assign(np, dp->c0);
+  if (scene.initial_effective_stress)
+    apply_initial_effective_stress(p, m.settings.material, scene, m.settings.lme);
   m.settings.solid_density = scene.soil.solid_density;
   m.settings.water_bulk_modulus = scene.water.bulk_modulus;
   m.settings.grain_bulk_modulus = scene.soil.grain_bulk_modulus;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,6 +20,7 @@
 #include "scene/derived.hpp"
 #include "support/column_scene.hpp"
 #include "support/command_line.hpp"
+#include "support/prestressed_block.hpp"
 #include "support/zcb_scenes.hpp"
 
 using otm::test::zcb;
@@ -182,3 +184,52 @@ TEST(CheckReport, CommandLineSaysIt) {
 
 }  // namespace
 }  // namespace otm
+
+namespace {
+
+// The ratio of the "largest out-of-balance nodal force" line of the "Initial stress" block.
+double out_of_balance_ratio(const std::string& text) {
+  const std::size_t end = text.find(" of the largest internal nodal force");
+  const std::size_t start = text.rfind(", ", end);
+  return std::stod(text.substr(start + 2, end - start - 2));
+}
+
+std::string initial_stress_block(const nlohmann::json& scene) {
+  const std::string text = otm::check_report(otm::parse_scene(scene.dump(), "block.json"), false);
+  const std::size_t start = text.find("Initial stress (initial.effective_stress)");
+  return start == std::string::npos ? "" : text.substr(start, text.find("Pore pressure") - start);
+}
+
+}  // namespace
+
+// The prestressed block (support/prestressed_block.hpp): with its right side free, check names
+// that side and the traction sigma n it needs; balanced, it says so, and the nodal residual
+// that point integration leaves (at the corners) falls by orders with consistent integration.
+TEST(CheckReport, InitialStressNamesTheBoundaryThatDoesNotBalanceIt) {
+  const std::string free_side = initial_stress_block(otm::test::prestressed_block(false));
+  std::printf("%s", free_side.c_str());
+  EXPECT_NE(free_side.find("total stress sigma' - p0 I (xx, yy, zz)      [-150000, -250000, "
+                           "-150000] Pa"),
+            std::string::npos)
+      << free_side;
+  EXPECT_NE(free_side.find("boundary \"right\" does not balance it: free u_x and u_y, its loads "
+                           "apply [0, 0] Pa at t = 0; it needs the traction sigma n = [-150000, "
+                           "0] Pa (n = [1, 0])"),
+            std::string::npos)
+      << free_side;
+  EXPECT_EQ(free_side.find("boundary \"top\""), std::string::npos) << free_side;
+  EXPECT_GT(out_of_balance_ratio(free_side), 0.3);
+
+  const std::string point = initial_stress_block(otm::test::prestressed_block(true));
+  const std::string consistent =
+      initial_stress_block(otm::test::prestressed_block(true, "consistent"));
+  std::printf("%s%s", point.c_str(), consistent.c_str());
+  for (const std::string& text : {point, consistent})
+    EXPECT_NE(text.find("every free boundary's loads balance the initial stress at t = 0"),
+              std::string::npos)
+        << text;
+  EXPECT_GT(out_of_balance_ratio(point), 1e-2);
+  EXPECT_LT(out_of_balance_ratio(consistent), 1e-4);
+  // Without the key the block is absent.
+  EXPECT_EQ(initial_stress_block(otm::test::column_scene()), "");
+}

@@ -1,5 +1,6 @@
 // The initial_state block (scene/read_initial_state.cpp, reference §5): the geostatic stage's
-// range checks and conflicts, the state-based soil it needs, and settling.method "static".
+// range checks and conflicts, the state-based soil it needs, and settling.method "static"; and
+// initial.effective_stress, read in the same file.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -109,4 +110,40 @@ TEST(GeostaticScene, StaticSettlingMethodAndItsChecks) {
   ASSERT_TRUE(plastic.geostatic.has_value());
   EXPECT_EQ(plastic.geostatic->method, otm::GeostaticSpec::Settling::static_);
   EXPECT_EQ(plastic.geostatic->load_steps, 4);
+}
+
+// "initial": {"effective_stress": [sxx, syy, szz]}: read as given, for the state-based models
+// only, three finite numbers, and not beside a geostatic stage.
+TEST(InitialEffectiveStress, ReadForStateBasedModelsOnly) {
+  json j = drucker_prager_scene();
+  j.erase("initial_state");
+  j["initial"] = {{"effective_stress", {-1e5, -2e5, -1.2e5}}};
+  const Scene s = parse(j);
+  ASSERT_TRUE(s.initial_effective_stress.has_value());
+  EXPECT_EQ(*s.initial_effective_stress, (std::array<double, 3>{-1e5, -2e5, -1.2e5}));
+  EXPECT_FALSE(parse(drucker_prager_scene()).initial_effective_stress.has_value());
+  j["soil"] = {{"model", "hencky"},
+               {"young_modulus", 5e7},
+               {"poisson_ratio", 0.3},
+               {"solid_density", 2647},
+               {"porosity", 0.322}};
+  EXPECT_TRUE(parse(j).initial_effective_stress.has_value());
+
+  j["soil"]["model"] = "neo_hookean_compaction";
+  expect_error_at(j, "initial.effective_stress",
+                  "needs a state-based soil model (the stress is held by the elastic state b^e)");
+  j["soil"]["model"] = "hencky_cauchy";
+  expect_error_at(j, "initial.effective_stress",
+                  "allowed soil.model \"hencky\" or \"drucker_prager\"");
+  j = drucker_prager_scene();
+  j.erase("initial_state");
+  j["initial"] = {{"effective_stress", {-1e5, -2e5}}};
+  expect_error_at(j, "initial.effective_stress", "has 2 entries; expected [sxx, syy, szz]");
+  j["initial"] = {{"effective_stress", -1e5}};
+  expect_error_at(j, "initial.effective_stress", "expected an array [sxx, syy, szz] (Pa)");
+  j["initial"] = {{"effective_stress", {-1e5, "a", -1e5}}};
+  expect_error_at(j, "initial.effective_stress.1", "expected a number");
+  j = drucker_prager_scene();
+  j["initial"] = {{"effective_stress", {-1e5, -2e5, -1e5}}};
+  expect_error_at(j, "initial_state.type", "conflicts with the key \"initial\"");
 }
