@@ -81,7 +81,9 @@ void update_pore_pressure_projected(Points& points, PressureParts& parts, const 
     if (alpha < 1.0) {
       const double Q = storage_modulus(points.porosity[p], settings.water_bulk_modulus,
                                        settings.grain_bulk_modulus);
-      parts.local[p] -= (1.0 - alpha) * Q * strain;
+      const double increment = -(1.0 - alpha) * Q * strain;
+      parts.local[p] += increment;
+      points.pore_pressure[p] += increment;
     }
     scratch.projection_strain[p] = scratch.projection_weight[p] * strain;
     points.div_w[p] += scratch.delta_div_w[p];
@@ -96,14 +98,19 @@ void update_pore_pressure_projected(Points& points, PressureParts& parts, const 
       strain += s.N[e] * scratch.projection_strain[i];
       compliance += s.N[e] * scratch.projection_compliance[i];
     }
-    if (compliance > 0.0) parts.nodal[a] -= strain / compliance;
+    const double increment = compliance > 0.0 ? -strain / compliance : 0.0;
+    scratch.node_pressure_increment[a] = increment;
+    parts.nodal[a] += increment;
   }
+  // The point pressure is state and takes the interpolated increment: interpolating the whole
+  // nodal part through the functions of each step would remap it at every reconnect, and under
+  // large strain that scatters the point pressures (docs/decisions/0014, "Increments").
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
     double nodal = 0.0;
-    for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) nodal += s.N[e] * parts.nodal[s.node[e]];
-    points.pore_pressure[p] =
-        points.pore_pressure0[p] + parts.local[p] + scratch.projected_fraction[p] * nodal;
+    for (int e = s.offset[p]; e < s.offset[p + 1]; ++e)
+      nodal += s.N[e] * scratch.node_pressure_increment[s.node[e]];
+    points.pore_pressure[p] += scratch.projected_fraction[p] * nodal;
   }
 }
 

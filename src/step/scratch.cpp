@@ -18,6 +18,7 @@ void Scratch::resize(std::size_t np, std::size_t nn, bool nodal_pressure_smoothi
     for (Array* a :
          {&projected_fraction, &projection_weight, &projection_compliance, &projection_strain})
       a->assign(np, 0.0);
+    node_pressure_increment.assign(nn, 0.0);
   }
   for (Array& f : drag_force) f.assign(nn, 0.0);
   for (Array& f : damping_force) f.assign(nn, 0.0);

@@ -15,7 +15,8 @@ struct Scratch {
   Array delta_ln_J, delta_div_w;                                            // phase 3 -> 4
   Array point_mass, point_water_mass, point_water_mass_over_n, point_drag;  // phase 6
 
-  // Phase 4 with nodal pressure smoothing: point dp V and the nodal projection of dp.
+  // Phase 4 with nodal pressure smoothing: point dp V and the nodal projection of dp; with the
+  // pressure projection, the nodal part's increment of the step.
   Array pressure_increment_V, node_pressure_increment;
   // Phase 4 with the pressure projection, per point from the step start (before phase 3):
   // alpha, V alpha and V alpha / Q; then V alpha (d ln J + d div w) of the step.

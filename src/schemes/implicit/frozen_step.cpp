@@ -258,18 +258,18 @@ PointIterate evaluate(const FrozenStep& s, std::size_t p, const Eigen::VectorXd&
   r.Q_point = r.Q;
   r.dQ_point_dn = r.dQ_dn;
   if (projection) {
-    // p = p0 + (point part) + alpha sum N (nodal part), each advanced over the step.
+    // The step start's p plus the point part's increment and alpha sum N (the nodal part's
+    // increment), as the explicit update (step/pore_pressure.cpp) advances it.
     const double alpha = projection->alpha[p];
-    const PressureParts& parts = s.start.pressure_parts;
     r.Q_point = (1.0 - alpha) * r.Q;
     r.dQ_point_dn = (1.0 - alpha) * r.dQ_dn;
     double nodal = 0.0, nodal_size = 0.0;
     for (int e = t.offset[p]; e < t.offset[p + 1]; ++e) {
       const int a = t.node[e];
-      nodal += t.N[e] * (parts.nodal[a] + projection->increment[a]);
+      nodal += t.N[e] * projection->increment[a];
       nodal_size += t.N[e] * std::abs(projection->increment[a]);
     }
-    r.p = pt.pore_pressure0[p] + parts.local[p] - r.Q_point * r.log_change + alpha * nodal;
+    r.p = pt.pore_pressure[p] - r.Q_point * r.log_change + alpha * nodal;
     r.p_size = std::abs(pt.pore_pressure[p]) + r.Q_point * (std::abs(log_Jd) + div_w_size) +
                alpha * nodal_size;
   } else {

@@ -113,8 +113,10 @@ Model projected_block(double fluctuation_modulus) {
   return m;
 }
 
-// One update of the pore pressure from zero parts with the strain e_p = ln J increment.
+// One update of the pore pressure from the initial pressure and zero parts with the strain
+// e_p = ln J increment.
 void apply_strain(Model& m, const std::vector<double>& strain) {
+  m.state.points.pore_pressure = m.state.points.pore_pressure0;
   m.state.pressure_parts.nodal.assign(m.state.nodes.count, 0.0);
   m.state.pressure_parts.local.assign(m.state.points.count, 0.0);
   m.scratch.delta_ln_J = strain;
@@ -191,6 +193,42 @@ TEST_P(PressureProjection, StoredEnergyIsTheWorkOfItsPressure) {
   EXPECT_GT(work, 0.0);
   EXPECT_NEAR(stored, work, 1e-12 * work);
   EXPECT_GT(std::abs(point_sum - work), 0.02 * work);
+}
+
+// A reconnect changes the shape functions but not the point pressures: the points keep their
+// pressure and take only the interpolated increment of the nodal part. Interpolating the whole
+// nodal part instead remaps it at every reconnect, and under large strain that scattered the
+// point pressures (docs/decisions/0014, "Increments": the §3.2 plate failed at T_v = 0.1).
+TEST_P(PressureProjection, ReconnectLeavesThePointPressures) {
+  Model m = projected_block(GetParam());
+  Points& p = m.state.points;
+  std::vector<double> e(p.count);
+  for (std::size_t i = 0; i < p.count; ++i) e[i] = 1e-4 * std::cos(11.0 * p.x[i] - 7.0 * p.y[i]);
+  apply_strain(m, e);
+  const std::vector<double> before = p.pore_pressure;
+  // Move the nodes non-affinely, so that every point's functions change.
+  Nodes& n = m.state.nodes;
+  for (std::size_t a = 0; a < n.count; ++a) {
+    n.x[a] += 0.01 * std::sin(13.0 * n.y[a]);
+    n.y[a] += 0.01 * std::cos(17.0 * n.x[a]);
+  }
+  const std::vector<double> N_before = m.state.shape.N;
+  reconnect(m.state, m.settings, m.boundaries);
+  double change = 0.0;
+  for (std::size_t k = 0; k < std::min(N_before.size(), m.state.shape.N.size()); ++k)
+    change = std::max(change, std::abs(m.state.shape.N[k] - N_before[k]));
+  ASSERT_GT(change, 1e-3);
+  // A step with no strain.
+  m.scratch.delta_ln_J.assign(p.count, 0.0);
+  projection_weights(p, m.settings, m.scratch.projected_fraction, m.scratch.projection_weight,
+                     m.scratch.projection_compliance);
+  update_pore_pressure_projected(p, m.state.pressure_parts, m.state.shape, m.settings, m.scratch);
+  double largest = 0.0, moved = 0.0;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    largest = std::max(largest, std::abs(before[i] - p.pore_pressure0[i]));
+    moved = std::max(moved, std::abs(p.pore_pressure[i] - before[i]));
+  }
+  EXPECT_EQ(moved, 0.0) << "largest excess pressure " << largest;
 }
 
 INSTANTIATE_TEST_SUITE_P(FluctuationModulus, PressureProjection, ::testing::Values(0.0, 200.0),
