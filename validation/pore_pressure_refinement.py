@@ -51,9 +51,9 @@ def run_name(scene, option, h):
     return f"{scene}_{option}_h{h:g}"
 
 
-# The partial projection fails the checkerboard bar already at the coarser spacings (the
-# decision record's table): not run at the finest.
-SPACINGS_OF = {"projection_2G": (0.45, 0.3)}
+# The partial projection fails the checkerboard bar at h = 0.45 m (the decision record's
+# table): not run at the finer spacings.
+SPACINGS_OF = {"projection_2G": (0.45,)}
 
 
 def jobs(spacings, only):
@@ -121,6 +121,18 @@ def field_measure(run_dir, spacing, time):
             (xyz[body, :2], p))
 
 
+def plastic_measure(run_dir, time):
+    """The largest equivalent plastic strain and its volume integral over every point, on the
+    frame at `time`: a localising solution concentrates a growing strain in a band that
+    narrows with h, so both grow under refinement; a diffuse one converges."""
+    import vtu_frames
+
+    frames = vtu_frames.read_frames(run_dir)
+    _, f = vtu_frames.read_points(min(frames, key=lambda fr: abs(fr[0] - time))[1])
+    strain = f["plastic_strain"]
+    return float(strain.max()), float(np.sum(strain * f["volume"]))
+
+
 def probe_at(probes, column, time):
     return float(np.interp(time, probes["time"], probes[column]))
 
@@ -142,6 +154,7 @@ def measure(out, name, h, fields=None):
     entry["crest_settlement_2_5"] = -probe_at(probes, "crest_y", 2.5)
     entry["p_below_toe"] = probe_at(probes, "p_below_toe", end)
     entry["p_below_crest"] = probe_at(probes, "p_below_crest", end)
+    entry["largest_plastic_strain"], entry["plastic_strain_integral"] = plastic_measure(d, end)
     for t, key in ((2.5, ""), (end, "_end")):
         cb, jump, field = field_measure(d, h, t)
         entry["checkerboard" + key], entry["largest_neighbour_jump" + key] = cb, jump
@@ -190,8 +203,9 @@ def table(out, md, png):
     lines = ["| scene | option | h [m] | crest settlement at 5 s [m] (change from the coarser h) | "
              "crest settlement at 2.5 s [m] | excess p below the toe [kPa] | excess p below the "
              "crest [kPa] | checkerboard at 5 s / 2.5 s | largest jump at 5 s / 2.5 s [kPa] | "
+             "largest plastic strain at 5 s | ∫ plastic strain dV at 5 s [m²] | "
              "energy balance (of its level) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     convergence = {}
     for scene in SCENES:
         for option in OPTIONS:
@@ -203,12 +217,12 @@ def table(out, md, png):
                 if r is None:
                     lines.append(f"| {scene} | {option} | {h:g} | **not done** "
                                  f"({stopped_at(os.path.join(out, run_name(scene, option, h)))})"
-                                 " | | | | | | |")
+                                 " | | | | | | | | |")
                     previous = None
                     continue
                 if r["status"] != "completed":
                     lines.append(f"| {scene} | {option} | {h:g} | {r['status']} at t = "
-                                 f"{r['time']:.3g} s | | | | | | |")
+                                 f"{r['time']:.3g} s | | | | | | | | |")
                     previous = None
                     continue
                 s5 = r["crest_settlement"]
@@ -221,6 +235,7 @@ def table(out, md, png):
                     f"{r['checkerboard_end']:.3f} / {r['checkerboard']:.3f} | "
                     f"{r['largest_neighbour_jump_end'] / 1e3:.0f} / "
                     f"{r['largest_neighbour_jump'] / 1e3:.0f} | "
+                    f"{r['largest_plastic_strain']:.3f} | {r['plastic_strain_integral']:.2f} | "
                     f"{r['balance_error_level']:.2e} |")
                 previous = s5
             convergence[f"{scene}_{option}"] = {
@@ -241,7 +256,10 @@ def table(out, md, png):
                 "|s(h) − s(coarser h)| / s(coarser h)); the checkerboard indicator (RMS of p "
                 "minus its 1.5 h-neighbourhood mean over RMS p) and the largest neighbour jump "
                 "are those of `validation/embankment_checkerboard.py` on the embankment body, on "
-                "the frames at 5 s (the end of the shaking) and 2.5 s; the energy balance is "
+                "the frames at 5 s (the end of the shaking) and 2.5 s; the largest equivalent "
+                "plastic strain and its integral over the volume are over every point at 5 s "
+                "(a band that localises concentrates a growing strain as h falls, so both grow; "
+                "diffuse plastic flow converges); the energy balance is "
                 "`summary.json` `balance_error_level`. Issue 23's table, which says \"frames at "
                 "2.5 s\", has the figures of the end frame: at h = 0.45 m the point update's "
                 "0.558 and 468 kPa are those at 5 s here (at 2.5 s: 0.153 and 28 kPa). Runs "
@@ -249,21 +267,25 @@ def table(out, md, png):
                 "toe probe of the projection at h = 0.225 m reads inside a slip band, is in "
                 "`docs/decisions/0014-pore-pressure-stabilisation.md`.\n\n")
         f.write("\n".join(lines) + "\n")
-    fig, axes = plt.subplots(2, 3, figsize=(14, 7.5))
+    fig, axes = plt.subplots(3, 3, figsize=(14, 10.5))
     for col, scene in enumerate(SCENES):
         for option, marker in zip(OPTIONS, "osDv"):
-            hs, s, cb = [], [], []
+            hs, s, cb, plastic = [], [], [], []
             for h in SPACINGS:
                 r = results.get(run_name(scene, option, h))
                 if r and r["status"] == "completed":
                     hs.append(h), s.append(r["crest_settlement"])
                     cb.append(r["checkerboard_end"])
+                    plastic.append(r["plastic_strain_integral"])
             axes[0, col].plot(hs, s, marker=marker, label=option)
             axes[1, col].plot(hs, cb, marker=marker, label=option)
+            axes[2, col].plot(hs, plastic, marker=marker, label=option)
         axes[0, col].set_title(TITLES[scene], fontsize=9)
         axes[0, col].set_ylabel("crest settlement at 5 s [m]")
         axes[1, col].set_ylabel("checkerboard indicator at 5 s")
-        for row in range(2):
+        axes[2, col].set_ylabel("∫ plastic strain dV at 5 s [m²]")
+        axes[2, col].set_yscale("log")
+        for row in range(3):
             axes[row, col].set_xlabel("h [m]")
             axes[row, col].set_xlim(0.47, 0.21)  # every h of the study, done or not
             axes[row, col].grid(alpha=0.3)

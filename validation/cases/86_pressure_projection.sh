@@ -5,8 +5,13 @@
 # implicit at dt = T/40 (§2), and the large-strain plate of §3.2 explicit and implicit (with the
 # §3.1 column the oracle reads beside it), each with the tolerance of its case without the
 # projection (10_terzaghi, 30_zcb, 32_zcb_implicit, 40_large_strain). The projection must leave
-# them alone (docs/decisions/0014 says which of these figures have been measured).
+# them alone (docs/decisions/0014 gives the figures that moved). The large-strain columns run it
+# with solver.integration = "consistent": under point integration the spurious mode that
+# input/large_strain_consolidation.json describes (it grows once the column carries about G)
+# grows under the projection even at gamma = 4, and the q = 10 MPa column ends with 0.6 q of
+# pore pressure (docs/decisions/0014, "The large-strain columns").
 projection=(--set solver.pressure_smoothing=projection)
+large_strain_projection=("${projection[@]}" --set solver.integration=consistent)
 
 for scheme in explicit implicit; do
   t0=$(date +%s)
@@ -46,7 +51,8 @@ for case in p1 p2 p3 p4 p3_fine; do
     t1=$(date +%s)
     json=$($py "$here/zcb.py" "$out" "$scene" "$out.png" "$CASE")
     echo "$json"
-    label="ZCB $CASE, projection ($scheme$([[ $scheme == implicit ]] && echo ", dt = T/40"))"
+    label="ZCB $CASE, projection ($scheme)"
+    [[ $scheme == explicit ]] || label="ZCB $CASE, projection ($scheme, dt = T/40)"
     if [[ $case == p3 ]]; then
       row "$label (h = 0.25 m)" "max abs(abs(p) - abs(p)_uw)/q, z/H >= 0.2" \
         "$(json_get "$json" max_error_below_0.2)" 0.05 $((t1 - t0))
@@ -70,7 +76,7 @@ t0=$(date +%s)
   --set geometry.width=0.2 --set 'output.probes.0.point=[0.1,1]' \
   --set 'output.probes.1.point=[0.1,0]' --set 'output.probes.2.point=[0.1,0.5]' \
   --set 'output.probes.3.point=[0.1,1]' --set 'output.probes.4.point=[0.1,0.5]' \
-  --set output.interval=0.05 "${projection[@]}"
+  --set output.interval=0.05 "${large_strain_projection[@]}"
 for scheme in explicit implicit; do
   extra=()
   [[ $scheme == implicit ]] && extra=(--set 'solver.scheme="implicit"' --set time.dt=0.0005 --set solver.newmark_gamma=0.6)
@@ -80,20 +86,20 @@ for scheme in explicit implicit; do
     --set geometry.spacing=0.0125 --set geometry.width=0.1 \
     --set 'output.probes.0.point=[0.05,1]' --set 'output.probes.1.point=[0.05,0]' \
     --set 'output.probes.2.point=[0.05,1]' --set time.end=0.125 --set output.interval=0.001 \
-    "${projection[@]}" "${extra[@]}"
+    "${large_strain_projection[@]}" "${extra[@]}"
   t2=$(date +%s)
   json=$($py "$here/large_strain.py" "$results/large_strain_projection" \
     "$root/input/large_strain_consolidation.json" "$results/large_strain_transient_projection_$scheme" \
     "$root/input/large_strain_transient.json" 1 "$results/large_strain_projection_$scheme.png")
   echo "$json"
   if [[ $scheme == explicit ]]; then
-    row "Large strain (seed, q = 10 MPa), projection" "abs(s / s_ref - 1), final settlement" "$(json_get "$json" settlement_error)" 0.005 $((t1 - t0))
-    row "Large strain (seed, q = 10 MPa), projection" "max abs(sigma_xx / ref - 1), lateral Cauchy stress" "$(json_get "$json" sigma_xx_error)" 0.01 $((t1 - t0))
-    row "Large strain (seed, q = 10 MPa), projection" "max abs(n - n_ref), final porosity" "$(json_get "$json" porosity_error)" 0.002 $((t1 - t0))
+    row "Large strain (seed, q = 10 MPa), projection, consistent integration" "abs(s / s_ref - 1), final settlement" "$(json_get "$json" settlement_error)" 0.005 $((t1 - t0))
+    row "Large strain (seed, q = 10 MPa), projection, consistent integration" "max abs(sigma_xx / ref - 1), lateral Cauchy stress" "$(json_get "$json" sigma_xx_error)" 0.01 $((t1 - t0))
+    row "Large strain (seed, q = 10 MPa), projection, consistent integration" "max abs(n - n_ref), final porosity" "$(json_get "$json" porosity_error)" 0.002 $((t1 - t0))
   fi
   for tv in 0.05 0.1 0.2 0.5 1; do
     [[ $scheme == implicit && $tv == 0.05 ]] && continue
-    row "Large strain (§3.2, m_v q = 1), projection ($scheme)" "max abs(p - p_ref)/q at T_v = $tv" "$(json_get "$json" transient_pressure_error $tv)" 0.03 $((t2 - t1))
+    row "Large strain (§3.2, m_v q = 1), projection, consistent integration ($scheme)" "max abs(p - p_ref)/q at T_v = $tv" "$(json_get "$json" transient_pressure_error $tv)" 0.03 $((t2 - t1))
   done
-  row "Large strain (§3.2, m_v q = 1), projection ($scheme)" "max abs(s - s_ref)/s_inf" "$(json_get "$json" transient_settlement_error)" 0.02 $((t2 - t1))
+  row "Large strain (§3.2, m_v q = 1), projection, consistent integration ($scheme)" "max abs(s - s_ref)/s_inf" "$(json_get "$json" transient_settlement_error)" 0.02 $((t2 - t1))
 done

@@ -136,20 +136,21 @@ TEST(CheckReport, EmbankmentsAreNearTheUndrainedLimit) {
     std::printf("%s:\n%s", file, text.c_str());
     EXPECT_NE(text.find("near the undrained limit: yes"), std::string::npos) << text;
     EXPECT_NE(text.find("a plastic soil"), std::string::npos) << text;
-    // The scenes keep the point update (docs/decisions/0014), and are told of the projection.
-    EXPECT_NE(text.find("pressure setting: solver.pressure_smoothing = \"none\""),
+    // The scenes use the full projection (docs/decisions/0014), named with its parameter and
+    // without the advice.
+    EXPECT_NE(text.find("pressure setting: solver.pressure_smoothing = \"projection\""),
               std::string::npos)
         << text;
-    EXPECT_NE(text.find("\"projection\" stabilises it"), std::string::npos) << text;
+    EXPECT_NE(text.find("the full projection"), std::string::npos) << text;
+    EXPECT_EQ(text.find("stabilises it"), std::string::npos) << text;
   }
-  // The projection is named with its parameter, and without the advice.
-  const std::string projected = report_of("input/embankment_contractant.json",
-                                          {"solver.pressure_smoothing=projection"}, 1.736e-3);
-  EXPECT_NE(projected.find("pressure setting: solver.pressure_smoothing = \"projection\""),
+  // With the point update the report advises the projection.
+  const std::string point_update =
+      report_of("input/embankment_contractant.json", {"solver.pressure_smoothing=none"}, 1.736e-3);
+  EXPECT_NE(point_update.find("pressure setting: solver.pressure_smoothing = \"none\""),
             std::string::npos)
-      << projected;
-  EXPECT_NE(projected.find("the full projection"), std::string::npos) << projected;
-  EXPECT_EQ(projected.find("stabilises it"), std::string::npos) << projected;
+      << point_update;
+  EXPECT_NE(point_update.find("\"projection\" stabilises it"), std::string::npos) << point_update;
 }
 
 // The thresholds: Pi1 at h below 1, and Q / D of at least 1 or a plastic soil.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "physics/materials/drucker_prager.hpp"
@@ -821,4 +822,88 @@ TEST(DruckerPragerState, ElasticStepInsideTheConeIsHenckyWithKAndG) {
   EXPECT_EQ(dp_state.plastic_strain, 0.0);
   EXPECT_NEAR(d.stored_energy_of(dp_state.elastic_b), h.stored_energy_of(h_state.elastic_b),
               1e-10 * h.stored_energy_of(h_state.elastic_b));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Undrained shear of the embankment soil (reference §5): why its contractant twin localises.
+
+namespace {
+
+// The embankment soil in kPa (E = 50 MPa, nu = 0.3, c0 = 50 kPa, phi = 15 deg, plane-strain
+// cone) without softening (H = 0).
+DruckerPrager embankment_soil_without_softening(double psi_degrees) {
+  DruckerPragerParameters parameters;
+  parameters.bulk_modulus = 50000.0 / (3.0 * (1.0 - 2.0 * 0.3));
+  parameters.shear_modulus = 50000.0 / (2.0 * 1.3);
+  parameters.cohesion = 50.0;
+  parameters.friction_angle = degrees(15.0);
+  parameters.dilatancy_angle = degrees(psi_degrees);
+  parameters.cone = ConeMatching::plane_strain;
+  return DruckerPrager::from(parameters);
+}
+
+struct ShearResponse {
+  double peak_deviator = 0.0;   // largest ||dev tau|| along the path [kPa]
+  double final_deviator = 0.0;  // ||dev tau|| at gamma = 0.1 [kPa]
+  double final_pressure = 0.0;  // mean Kirchhoff stress at gamma = 0.1 (tension positive) [kPa]
+  bool monotone_after_yield = true;
+};
+
+// Isochoric simple shear (J = 1: the undrained limit of a stiff pore fluid) to gamma = 0.1 from
+// a K0 state at 100 kPa vertical effective stress. With J = 1 the plastic volume change is made
+// up by the elastic one, so a contractant flow (psi < 0) relieves the mean effective stress and
+// with it the strength of the cone: the soil softens with H = 0.
+ShearResponse undrained_simple_shear(const DruckerPrager& m, double sign_after_yield) {
+  PlasticState state = m.initial_state();
+  const double k0 = 1.0 - std::sin(degrees(15.0));
+  state.elastic_b = m.elastic_b_for_stress({-100.0 * k0, -100.0, -100.0 * k0, 0.0});
+  ShearResponse r;
+  double previous = 0.0;
+  bool yielded = false;
+  for (int step = 0; step < 1000; ++step) {
+    ReturnMode mode;
+    const Vector3 tau = principal_values(m.update({1.0, 1e-4, 0.0, 1.0}, state, &mode));
+    const double strength = norm(deviator(tau));
+    if (yielded && sign_after_yield * (strength - previous) < -1e-9) r.monotone_after_yield = false;
+    yielded = yielded || mode != ReturnMode::elastic;
+    r.peak_deviator = std::max(r.peak_deviator, strength);
+    r.final_deviator = strength;
+    r.final_pressure = mean(tau);
+    previous = strength;
+  }
+  return r;
+}
+
+}  // namespace
+
+// The contractant embankment soil (psi = -3 deg) softens in undrained shear although H = 0: by
+// gamma = 0.1 its strength ||dev tau|| falls from 97 to 19 kPa as the mean effective stress is
+// relieved past zero towards the apex of the cone. So the continuum problem has no length scale
+// to fix the width of a slip band, and refinement of the contractant embankment cannot converge
+// (docs/decisions/0014). With psi = 0 the strength stays at its peak, and the dilatant main-job
+// soil (psi = 5 deg) hardens. J = 1 is the stiff-fluid limit; with the embankment's pore fluid
+// (Q / K = 0.75) the mean effective stress is relieved at the rate K Q / (K + Q) instead of K.
+TEST(DruckerPragerUndrained, ContractantSoilSoftensInIsochoricShearWithoutHardening) {
+  const double k0_pressure = -100.0 * (2.0 * (1.0 - std::sin(degrees(15.0))) + 1.0) / 3.0;
+  const ShearResponse contractant =
+      undrained_simple_shear(embankment_soil_without_softening(-3), -1);
+  EXPECT_TRUE(contractant.monotone_after_yield);
+  EXPECT_LT(contractant.final_deviator, 0.5 * contractant.peak_deviator);
+  EXPECT_GT(contractant.final_pressure, k0_pressure + 20.0);  // p' relieved by > 20 kPa
+
+  const ShearResponse isochoric = undrained_simple_shear(embankment_soil_without_softening(0), 1);
+  EXPECT_NEAR(isochoric.final_deviator, isochoric.peak_deviator, 1e-6 * isochoric.peak_deviator);
+  EXPECT_NEAR(isochoric.final_pressure, k0_pressure, 1e-6 * std::abs(k0_pressure));
+
+  const ShearResponse dilatant = undrained_simple_shear(embankment_soil_without_softening(5), 1);
+  EXPECT_TRUE(dilatant.monotone_after_yield);
+  EXPECT_GT(dilatant.final_deviator, 1.2 * isochoric.final_deviator);
+  EXPECT_LT(dilatant.final_pressure, k0_pressure - 20.0);
+  std::printf(
+      "undrained simple shear to gamma = 0.1, ||dev tau|| peak / final [kPa], mean tau "
+      "[kPa]: psi = -3: %.2f / %.2f, %.2f; psi = 0: %.2f / %.2f, %.2f; psi = 5: %.2f / "
+      "%.2f, %.2f (K0 start %.2f)\n",
+      contractant.peak_deviator, contractant.final_deviator, contractant.final_pressure,
+      isochoric.peak_deviator, isochoric.final_deviator, isochoric.final_pressure,
+      dilatant.peak_deviator, dilatant.final_deviator, dilatant.final_pressure, k0_pressure);
 }
