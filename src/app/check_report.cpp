@@ -72,7 +72,9 @@ std::string pore_pressure_report(const Scene& scene, const Derived& d, double sp
       zcb_pi1(scene.water.permeability, scene.water.density, d.undrained_modulus, omega, spacing);
   const UndrainedLimit u =
       undrained_limit(d.storage_modulus, d.constrained_modulus,
-                      scene.soil.model == SoilSpec::Model::drucker_prager, spacing_pi1);
+                      scene.soil.model == SoilSpec::Model::drucker_prager ||
+                          scene.soil.model == SoilSpec::Model::modified_cam_clay,
+                      spacing_pi1);
   out << "Pore pressure (docs/method.md \"Check report\")\n";
   line("Q / D", u.storage_ratio, "");
   line("Pi1 at h: k (D + Q) / (rho_w g omega h^2)", u.spacing_pi1, "");

@@ -17,7 +17,7 @@ constexpr const char* kMagic = "otmsoil checkpoint";
 // until state_fields knows it.
 static_assert(sizeof(Nodes) == sizeof(std::size_t) + 36 * sizeof(Array));
 static_assert(sizeof(Points) ==
-              sizeof(std::size_t) + 47 * sizeof(Array) + sizeof(std::vector<std::int8_t>));
+              sizeof(std::size_t) + 48 * sizeof(Array) + sizeof(std::vector<std::int8_t>));
 // (previous_N, previous_dNdx, previous_dNdy are scratch of a build; reused_points the last
 // build's count.)
 static_assert(sizeof(ShapeTable) == 8 * sizeof(std::vector<int>) + 6 * sizeof(std::vector<double>) +

@@ -24,7 +24,7 @@
 
 namespace otm {
 
-inline constexpr std::uint32_t kCheckpointFormat = 3;
+inline constexpr std::uint32_t kCheckpointFormat = 4;
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
 struct CheckpointScene {

@@ -72,6 +72,7 @@ void Frames::write(const Model& m) {
        {"volume", {p.volume.data()}},
        {"plastic_strain", {p.plastic_strain.data()}},
        {"cohesion", {p.cohesion.data()}},
+       {"preconsolidation", {p.preconsolidation.data()}},
        {"metric_anisotropy", {anisotropy_.data()}}});
   nodes_.write(m.state.time, n.count, n.x.data(), n.y.data(),
                {{"u", {n.ux.data(), n.uy.data(), z}},

@@ -13,6 +13,7 @@
 #include "schemes/explicit/explicit_scheme.hpp"
 #include "schemes/implicit/implicit_scheme.hpp"
 #include "step/phases.hpp"
+#include "step/return_map_failure.hpp"
 #include "step/unstable.hpp"
 
 namespace otm {
@@ -128,6 +129,8 @@ StepReport TimeLoop::advance() {
     return scheme_->advance(m_, counters_.phase_seconds);
   } catch (const NonFinitePosition& e) {
     throw Unstable(scheme_->unstable_message(m_.state, non_finite_node(e.node)));
+  } catch (const ReturnMapFailure& e) {
+    throw Unstable(scheme_->unstable_message(m_.state, e.what()));
   }
 }
 

@@ -92,6 +92,7 @@ std::vector<const Array*> Points::arrays() const {
           &be_xy,
           &cohesion,
           &plastic_strain,
+          &preconsolidation,
           &dFxx,
           &dFxy,
           &dFyx,

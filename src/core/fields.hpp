@@ -83,12 +83,15 @@ struct Points {
   Array metric_xx, metric_xy, metric_yy;
   Array reference_stretch_xx, reference_stretch_xy, reference_stretch_yy;
 
-  // State of the state-based skeleton models (Hencky, Drucker-Prager; seed slide
-  // "Elasto-plastic"): elastic left Cauchy-Green tensor b^e (plane strain, b_zz kept), current
-  // cohesion c [Pa] and equivalent plastic strain. Initially b^e = I, c = c0, 0.
+  // State of the state-based skeleton models (Hencky, Drucker-Prager, Modified Cam-Clay; seed
+  // slide "Elasto-plastic"): elastic left Cauchy-Green tensor b^e (plane strain, b_zz kept),
+  // current cohesion c [Pa] (Drucker-Prager) and plastic strain: Drucker-Prager's equivalent
+  // plastic strain, Cam-Clay's accumulated plastic shear strain sum d eps_s^p. Initially
+  // b^e = I, c = c0, 0.
   Array be_xx, be_yy, be_zz, be_xy;
   Array cohesion;
   Array plastic_strain;
+  Array preconsolidation;                // p'_c of Modified Cam-Clay [Pa] (0 for the other models)
   std::vector<std::int8_t> return_mode;  // otm::ReturnMode of the last update (0: elastic)
   // Incremental deformation gradient of the current step, composed by phase 3 (deform) and
   // consumed (reset to I) by phase 7 (effective_stress).

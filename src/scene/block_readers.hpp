@@ -59,6 +59,10 @@ GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s,
 // "initial": {"effective_stress": [sxx, syy, szz]} (Pa, tension positive): needs a state-based
 // soil model. Whether the stress lies inside the yield surface is checked where the material is
 // built (step/model.cpp).
+// soil.model "modified_cam_clay" needs initial.effective_stress (at stress_loc), with a
+// compressive mean stress inside the yield surface of p'_c0; sets soil.lame_lambda to the
+// initial tangent's, p'_0 / kappa* - 2 G / 3.
+void check_cam_clay_start(Scene& s, const Loc& stress_loc);
 std::array<double, 3> parse_initial_effective_stress(const json& j, const Loc& loc,
                                                      SoilSpec::Model model);
 

@@ -1,5 +1,7 @@
 // The initial_state block (the geostatic stage and its settling) and the initial effective
 // stress of the initial block.
+#include <cmath>
+
 #include "scene/block_readers.hpp"
 
 namespace otm::scene_reader {
@@ -7,7 +9,8 @@ namespace otm::scene_reader {
 namespace {
 
 bool is_state_based(SoilSpec::Model model) {
-  return model == SoilSpec::Model::hencky || model == SoilSpec::Model::drucker_prager;
+  return model == SoilSpec::Model::hencky || model == SoilSpec::Model::drucker_prager ||
+         model == SoilSpec::Model::modified_cam_clay;
 }
 
 }  // namespace
@@ -23,8 +26,34 @@ std::array<double, 3> parse_initial_effective_stress(const json& j, const Loc& l
     loc.fail(j,
              "needs a state-based soil model (the stress is held by the elastic state b^e); "
              "soil.model \"neo_hookean_compaction\" and \"hencky_cauchy\" are total models; "
-             "allowed soil.model \"hencky\" or \"drucker_prager\"");
+             "allowed soil.model \"hencky\", \"drucker_prager\" or \"modified_cam_clay\"");
   return {to_number(j[0], loc / 0), to_number(j[1], loc / 1), to_number(j[2], loc / 2)};
+}
+
+void check_cam_clay_start(Scene& s, const Loc& stress_loc) {
+  const SoilSpec& soil = s.soil;
+  if (!s.initial_effective_stress)
+    stress_loc.fail(
+        "missing required key for soil.model \"modified_cam_clay\" (its elastic law p' = p'_ref "
+        "exp(-eps_v^e / kappa*) has no stress-free state); allowed [sxx, syy, szz] (Pa) with a "
+        "compressive mean stress inside the yield surface");
+  const std::array<double, 3>& t = *s.initial_effective_stress;
+  const std::string given = "[" + fmt(t[0]) + ", " + fmt(t[1]) + ", " + fmt(t[2]) + "]";
+  const double mean = (t[0] + t[1] + t[2]) / 3.0, pressure = -mean;
+  if (!(pressure > 0.0))
+    stress_loc.fail(given + " has mean effective stress p' = " + fmt(pressure) +
+                    " Pa; allowed a compressive mean stress, p' = -(sxx + syy + szz) / 3 > 0");
+  double squares = 0.0;
+  for (const double v : t) squares += (v - mean) * (v - mean);
+  const double q2 = 1.5 * squares, M = soil.critical_state_ratio;
+  const double pc = soil.preconsolidation_pressure;
+  const double yield = q2 / (M * M) + pressure * (pressure - pc);
+  if (yield > 1e-12 * pc * pc)
+    stress_loc.fail(given + " (p' = " + fmt(pressure) + " Pa, q = " + fmt(std::sqrt(q2)) +
+                    " Pa) lies outside the yield surface of soil.preconsolidation_pressure " +
+                    fmt(pc) + " Pa; allowed a stress with q^2 / M^2 + p' (p' - p'_c0) <= 0");
+  // The initial tangent bulk modulus p'_0 / kappa* (derive(), check and the wave speeds).
+  s.soil.lame_lambda = pressure / soil.kappa_star - 2.0 * soil.shear_modulus / 3.0;
 }
 
 // "initial_state": {"type": "geostatic", ...} (reference §5). Needs a state-based soil model
@@ -37,6 +66,11 @@ GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s,
   peek_enum(j, loc, "type", kTypes);
   Obj o(j, loc, {"type", "water_table", "K0", "settling"}, "for type \"geostatic\"");
   const json& type = o.get("type");
+  if (s.soil.model == SoilSpec::Model::modified_cam_clay)
+    o.at("type").fail(type,
+                      "with soil.model \"modified_cam_clay\" is not yet supported (a later stage "
+                      "of issue 26 adds it, with p'_c0 from each point's geostatic stress); "
+                      "allowed initial.effective_stress for a uniform start");
   if (!is_state_based(s.soil.model))
     o.at("type").fail(type,
                       "needs a state-based soil model (the stress is kept when the displacements "

@@ -1,5 +1,6 @@
 // The soil block: the model, exactly two elastic constants, densities, porosity and, for
-// Drucker-Prager, the strength parameters.
+// Drucker-Prager, the strength parameters; for Modified Cam-Clay its own constants instead of
+// the elastic pair.
 #include <cmath>
 #include <cstddef>
 #include <optional>
@@ -99,6 +100,21 @@ void parse_elastic_constants(Obj& o, SoilSpec& s) {
   s.shear_modulus = mu;
 }
 
+// Modified Cam-Clay (reference §7.3): lambda*, kappa*, M, the constant G and p'_c0. Its bulk
+// modulus p' / kappa* follows the stress; lame_lambda is set from the initial stress
+// (check_cam_clay_start).
+void parse_cam_clay_constants(Obj& o, SoilSpec& s) {
+  s.lambda_star = o.positive("lambda_star");
+  s.kappa_star = o.number("kappa_star");
+  if (!(s.kappa_star > 0.0 && s.kappa_star < s.lambda_star))
+    o.at("kappa_star")
+        .fail(fmt(s.kappa_star) +
+              " is out of range; allowed 0 < kappa_star < lambda_star = " + fmt(s.lambda_star));
+  s.critical_state_ratio = o.positive("critical_state_ratio");
+  s.shear_modulus = o.positive("shear_modulus");
+  s.preconsolidation_pressure = o.positive("preconsolidation_pressure");
+}
+
 // An angle given in degrees, returned in radians.
 double degrees(double value) {
   return value * std::acos(-1.0) / 180.0;
@@ -111,20 +127,36 @@ SoilSpec parse_soil(const json& j, const Loc& loc) {
   static const EnumTable<M> kModels = {{"hencky", M::hencky},
                                        {"neo_hookean_compaction", M::neo_hookean_compaction},
                                        {"hencky_cauchy", M::hencky_cauchy},
-                                       {"drucker_prager", M::drucker_prager}};
+                                       {"drucker_prager", M::drucker_prager},
+                                       {"modified_cam_clay", M::modified_cam_clay}};
   const M model = peek_enum(j, loc, "model", kModels);
-  std::vector<std::string> keys = {"model",         "young_modulus", "poisson_ratio",
-                                   "bulk_modulus",  "shear_modulus", "lame_lambda",
-                                   "solid_density", "porosity",      "grain_bulk_modulus"};
+  std::vector<std::string> keys = {"model"};
+  if (model == M::modified_cam_clay) {
+    for (const char* key : {"lambda_star", "kappa_star", "critical_state_ratio", "shear_modulus",
+                            "preconsolidation_pressure"})
+      keys.emplace_back(key);
+  } else {
+    for (const char* key :
+         {"young_modulus", "poisson_ratio", "bulk_modulus", "shear_modulus", "lame_lambda"})
+      keys.emplace_back(key);
+  }
+  for (const char* key : {"solid_density", "porosity", "grain_bulk_modulus"})
+    keys.emplace_back(key);
   if (model == M::drucker_prager) {
     for (const char* key : {"friction_angle", "dilatancy_angle", "cohesion", "hardening",
                             "residual_cohesion", "cone"})
       keys.emplace_back(key);
   }
-  Obj o(j, loc, keys, model == M::drucker_prager ? "for model \"drucker_prager\"" : "");
+  const char* context = model == M::drucker_prager      ? "for model \"drucker_prager\""
+                        : model == M::modified_cam_clay ? "for model \"modified_cam_clay\""
+                                                        : "";
+  Obj o(j, loc, keys, context);
   SoilSpec s;
   s.model = o.enumeration("model", kModels);
-  parse_elastic_constants(o, s);
+  if (model == M::modified_cam_clay)
+    parse_cam_clay_constants(o, s);
+  else
+    parse_elastic_constants(o, s);
   s.solid_density = o.positive("solid_density");
   s.porosity = o.number("porosity");
   check_open(s.porosity, o.at("porosity"), 0.0, 1.0);

@@ -52,6 +52,11 @@ namespace {
 void check_implicit(const Scene& s, const Obj& root) {
   const std::string why = " with solver.scheme = \"implicit\"";
   const Loc solver = root.at("solver");
+  if (s.soil.model == SoilSpec::Model::modified_cam_clay)
+    (solver / "scheme")
+        .fail(
+            "\"implicit\" with soil.model \"modified_cam_clay\" is not yet supported (a later "
+            "stage of issue 26 adds its tangent); allowed \"explicit\"");
   if (!s.time.dt)
     (root.at("time") / "dt").fail("missing required key" + why + "; allowed a fixed step > 0");
   // The nodal projection makes a point's pressure depend on the increments at the nodes of every
@@ -134,6 +139,8 @@ Scene build_scene(const json& root, const std::string& file) {
   }
   if (const json* v = o.find("initial_state"))
     s.geostatic = parse_initial_state(*v, o.at("initial_state"), s, o.find("initial") != nullptr);
+  if (s.soil.model == SoilSpec::Model::modified_cam_clay)
+    check_cam_clay_start(s, o.at("initial") / "effective_stress");
   if (const json* v = o.find("boundaries"))
     s.boundaries = parse_boundaries(*v, o.at("boundaries"), body, s.has_water);
   if (const json* v = o.find("tied")) s.tied = parse_tied(*v, o.at("tied"), body);

@@ -58,8 +58,16 @@ struct GeometrySpec {
 };
 
 struct SoilSpec {
-  enum class Model { hencky, neo_hookean_compaction, hencky_cauchy, drucker_prager };
+  enum class Model {
+    hencky,
+    neo_hookean_compaction,
+    hencky_cauchy,
+    drucker_prager,
+    modified_cam_clay
+  };
   Model model = Model::hencky;
+  // Modified Cam-Clay: the initial tangent's, p'_0 / kappa* - 2 G / 3 with p'_0 the mean of
+  // initial.effective_stress (set by the reader; derive(), check and the wave speeds use it).
   double lame_lambda = 0.0;          // [Pa]
   double shear_modulus = 0.0;        // G [Pa]
   double solid_density = 0.0;        // rho_s [kg/m^3]
@@ -71,6 +79,10 @@ struct SoilSpec {
   double hardening = 0.0;                              // H [Pa] (< 0: softening)
   double residual_cohesion = 0.0;                      // c_r [Pa], floor of softening
   ConeMatching cone = ConeMatching::plane_strain;
+  // Modified Cam-Clay only (reference §7.3); shear_modulus is its constant G.
+  double lambda_star = 0.0, kappa_star = 0.0;  // slopes of the NCL and a swelling line
+  double critical_state_ratio = 0.0;           // M
+  double preconsolidation_pressure = 0.0;      // p'_c0 [Pa]
 };
 
 struct WaterSpec {

@@ -48,6 +48,10 @@ std::vector<std::array<int, 2>> tie_by_elevation(const Scene& scene, const Discr
   return pairs;
 }
 
+// Modified Cam-Clay's floor of p'_c as a fraction of p'_c0: a point that dilates on the dry
+// side softens towards it and then flows on its smallest ellipse (modified_cam_clay.hpp).
+constexpr double kMinimumPreconsolidationFraction = 1e-4;
+
 Material make_material(const SoilSpec& soil) {
   switch (soil.model) {
     case SoilSpec::Model::hencky:
@@ -67,6 +71,19 @@ Material make_material(const SoilSpec& soil) {
       q.dilatancy_angle = soil.dilatancy_angle;
       q.cone = soil.cone;
       return DruckerPrager::from(q);
+    }
+    case SoilSpec::Model::modified_cam_clay: {
+      ModifiedCamClay clay;
+      clay.lambda_star = soil.lambda_star;
+      clay.kappa_star = soil.kappa_star;
+      clay.critical_state_ratio = soil.critical_state_ratio;
+      clay.shear_modulus = soil.shear_modulus;
+      // p'_ref only sets the origin of eps^e: b^e comes from the initial stress through the
+      // same law, and neither the stress nor the stored energy kappa* p' depends on it.
+      clay.reference_pressure = soil.preconsolidation_pressure;
+      clay.minimum_preconsolidation =
+          kMinimumPreconsolidationFraction * soil.preconsolidation_pressure;
+      return clay;
     }
   }
   return Hencky{soil.lame_lambda, soil.shear_modulus};
@@ -158,6 +175,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.settings.water_density = water_density;
   if (const auto* dp = std::get_if<DruckerPrager>(&m.settings.material))
     p.cohesion.assign(np, dp->c0);
+  if (scene.soil.model == SoilSpec::Model::modified_cam_clay)
+    p.preconsolidation.assign(np, scene.soil.preconsolidation_pressure);
   if (scene.initial_effective_stress)
     apply_initial_effective_stress(p, m.settings.material, scene, m.settings.lme);
   m.settings.solid_density = scene.soil.solid_density;

@@ -1,6 +1,10 @@
+#include <algorithm>
+
+#include "core/format.hpp"
 #include "physics/materials/elastic_state.hpp"
 #include "physics/materials/state_return.hpp"
 #include "step/phases.hpp"
+#include "step/return_map_failure.hpp"
 
 namespace otm {
 
@@ -8,16 +12,19 @@ namespace {
 
 // Kirchhoff stress of point i: of F for the total model; for the state-based models the point
 // state advances by the step's incremental gradient, which is then consumed (reset to I), and
-// the plastic dissipation V0 tau : delta eps^p of the step is recorded.
-SymTensor point_kirchhoff_stress(Points& p, const Material& material, Scratch& scratch, long i) {
+// the plastic dissipation V0 tau : delta eps^p of the step is recorded. A return map that did
+// not converge (Modified Cam-Clay) leaves the point as it was and gives converged = false.
+StateStep point_kirchhoff_stress(Points& p, const Material& material, Scratch& scratch, long i) {
   if (!is_state_based(material))
-    return kirchhoff_stress(material, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]});
+    return {kirchhoff_stress(material, Tensor2{p.Fxx[i], p.Fxy[i], p.Fyx[i], p.Fyy[i]})};
   const Tensor2 f{p.dFxx[i], p.dFxy[i], p.dFyx[i], p.dFyy[i]};
   PlasticState state{
       {p.be_xx[i], p.be_yy[i], p.be_zz[i], p.be_xy[i]}, p.cohesion[i], p.plastic_strain[i]};
   const SymTensor previous_b = state.elastic_b;
   ReturnMode mode = ReturnMode::elastic;
-  const SymTensor tau = advance_state(material, f, state, &mode);
+  const StateStep step = advance_state(material, f, state, p.preconsolidation[i], &mode);
+  if (!step.converged) return step;
+  const SymTensor& tau = step.tau;
   p.be_xx[i] = state.elastic_b.xx;
   p.be_yy[i] = state.elastic_b.yy;
   p.be_zz[i] = state.elastic_b.zz;
@@ -37,7 +44,7 @@ SymTensor point_kirchhoff_stress(Points& p, const Material& material, Scratch& s
     dissipation = p.volume0[i] * double_contraction(tau, plastic);
   }
   scratch.plastic_dissipation[i] = dissipation;
-  return tau;
+  return step;
 }
 
 // Point i takes the return r its step has already evaluated (the implicit scheme's converged
@@ -76,11 +83,17 @@ void effective_stress(Points& p, const Settings& settings, Caches& caches, Scrat
   const bool elastic_metric =
       settings.lme.metric == LmeMetric::elastic && is_state_based(settings.material);
   const double beta = settings.lme.beta();
-#pragma omp parallel for schedule(static)
+  long first_failure = np;  // the lowest point whose return map did not converge
+#pragma omp parallel for schedule(static) reduction(min : first_failure)
   for (long i = 0; i < np; ++i) {
-    const SymTensor tau = committed && !committed->empty()
-                              ? commit_return(p, scratch, i, (*committed)[i])
-                              : point_kirchhoff_stress(p, settings.material, scratch, i);
+    const StateStep step = committed && !committed->empty()
+                               ? StateStep{commit_return(p, scratch, i, (*committed)[i])}
+                               : point_kirchhoff_stress(p, settings.material, scratch, i);
+    if (!step.converged) {
+      first_failure = std::min(first_failure, i);
+      continue;
+    }
+    const SymTensor& tau = step.tau;
     if (elastic_metric) {
       const Metric b = bounded_size(
           metric_of_stretch(beta, p.be_xx[i], p.be_xy[i], p.be_yy[i], p.reference_stretch_xx[i],
@@ -96,6 +109,14 @@ void effective_stress(Points& p, const Settings& settings, Caches& caches, Scrat
     p.szz[i] = tau.zz * inv_J;
     p.sxy[i] = tau.xy * inv_J;
     store_stress_resultants(p, i, with_water, caches);
+  }
+  if (first_failure < np) {
+    const auto i = static_cast<std::size_t>(first_failure);
+    throw ReturnMapFailure(
+        i, format("the return map of %s did not converge (J = %.6g, p'_c = %.6g Pa; its state "
+                  "and stress are left as they were); a smaller time.cfl or time.dt takes "
+                  "smaller strain increments",
+                  point_label(p, i).c_str(), p.J[i], p.preconsolidation[i]));
   }
 }
 

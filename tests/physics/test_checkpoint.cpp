@@ -20,6 +20,7 @@
 #include "app/checkpoint.hpp"
 #include "app/run.hpp"
 #include "scene/scene.hpp"
+#include "support/cam_clay_block.hpp"
 #include "support/command_line.hpp"
 #include "support/physics_util.hpp"
 #include "support/run_outputs.hpp"
@@ -153,6 +154,23 @@ TEST(Resume, PlasticFootingAfterANeighbourRebuild) {
   ASSERT_GT(rebuilt, 0) << "no neighbour rebuild in the run";
   ASSERT_GT(plastic, 0) << "no plastic zone in the run";
   expect_resumes_identical(scene, {{rebuilt, 1, 2}, {plastic, 2, 1}});
+}
+
+// Modified Cam-Clay's state (b^e, p'_c in Points::preconsolidation, the plastic shear strain):
+// the undrained block of support/cam_clay_block.hpp (R0 = 1.5) cut in its plastic flow, with
+// frames that hold p'_c.
+TEST(Resume, CamClayBlockInPlasticFlow) {
+  nlohmann::json j = test::cam_clay_block(1.5, 0.25, 0.08);
+  j["output"] = {{"interval", 0.02}, {"vtu", true}};
+  const Scene scene = test::scene_from(j, "cam_clay_block");
+  const long plastic = first_step_where(scene, [](const Model& m) {
+    const Points& p = m.state.points;
+    for (std::size_t i = 0; i < p.count; ++i)
+      if (p.preconsolidation[i] > 1.5e5 * (1.0 + 1e-3)) return true;
+    return false;
+  });
+  ASSERT_GT(plastic, 0) << "no hardening in the run";
+  expect_resumes_identical(scene, {{plastic + 10, 1, 2}});
 }
 
 // The dynamic stage of the coarse embankment: geostatic stage, then base shaking through

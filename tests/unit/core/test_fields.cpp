@@ -38,7 +38,7 @@ TEST(Fields, PointsResizeToTheUndeformedState) {
   p.resize(5);
   EXPECT_EQ(p.count, 5u);
   const std::vector<Array*> arrays = p.arrays();
-  EXPECT_EQ(arrays.size(), 47u);
+  EXPECT_EQ(arrays.size(), 48u);
   std::set<const Array*> distinct(arrays.begin(), arrays.end());
   EXPECT_EQ(distinct.size(), arrays.size());
   const std::set<const Array*> ones = {&p.Fxx,

@@ -134,7 +134,7 @@ TEST(InitialEffectiveStress, ReadForStateBasedModelsOnly) {
                   "needs a state-based soil model (the stress is held by the elastic state b^e)");
   j["soil"]["model"] = "hencky_cauchy";
   expect_error_at(j, "initial.effective_stress",
-                  "allowed soil.model \"hencky\" or \"drucker_prager\"");
+                  "allowed soil.model \"hencky\", \"drucker_prager\" or \"modified_cam_clay\"");
   j = drucker_prager_scene();
   j.erase("initial_state");
   j["initial"] = {{"effective_stress", {-1e5, -2e5}}};

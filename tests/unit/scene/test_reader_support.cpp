@@ -130,8 +130,8 @@ TEST(SceneErrors, UnknownEnumStrings) {
   j["soil"]["model"] = "hencki";
   expect_error_at(j, "soil.model",
                   "\"hencki\" is not a known model; allowed \"hencky\", "
-                  "\"neo_hookean_compaction\", \"hencky_cauchy\", \"drucker_prager\"; did you mean "
-                  "\"hencky\"?");
+                  "\"neo_hookean_compaction\", \"hencky_cauchy\", \"drucker_prager\", "
+                  "\"modified_cam_clay\"; did you mean \"hencky\"?");
   j = probed_column_scene();
   j["geometry"]["type"] = "circle";
   expect_error_at(j, "geometry.type", "is not a known type");
