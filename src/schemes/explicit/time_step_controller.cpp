@@ -26,6 +26,10 @@ constexpr int kVolumeCheckEvery = 10;
 // changed this much since the last estimate (nodes crowd together under compression and
 // Q = K_w / n grows as n falls).
 constexpr double kVolumeChangeForNewDt = 0.05;
+// Re-estimate dt_crit early once some point's mean effective pressure has changed this much
+// since the last estimate, for a soil whose bulk modulus follows it (Modified Cam-Clay,
+// K = p'/kappa*): K by 10% moves a skeleton-borne P wave's speed by about 5%.
+constexpr double kPressureChangeForNewDt = 0.1;
 
 // max_i |a_i / b_i - 1|; a max, so the result does not depend on the thread count.
 double largest_relative_change(const Array& a, const Array& b) {
@@ -50,6 +54,29 @@ double largest_porosity_change(const Points& p, const Array& J_at_estimate) {
   return largest;
 }
 
+// p' = -J tr(sigma')/3 of every point (the Kirchhoff mean pressure) for a model whose bulk
+// modulus follows it, else nothing.
+Array pressures_if_stiffness_follows(const Model& m) {
+  if (!std::holds_alternative<ModifiedCamClay>(m.settings.material)) return {};
+  const Points& p = m.state.points;
+  Array out(p.count);
+  for (std::size_t i = 0; i < p.count; ++i)
+    out[i] = -p.J[i] * (p.sxx[i] + p.syy[i] + p.szz[i]) / 3.0;
+  return out;
+}
+
+// max_i |p'_i / p'_i(at the estimate) - 1| (Cam-Clay keeps p' > 0).
+double largest_pressure_change(const Points& p, const Array& at_estimate) {
+  double largest = 0.0;
+  const long n = static_cast<long>(at_estimate.size());
+#pragma omp parallel for schedule(static) reduction(max : largest)
+  for (long i = 0; i < n; ++i) {
+    const double pressure = -p.J[i] * (p.sxx[i] + p.syy[i] + p.szz[i]) / 3.0;
+    largest = std::max(largest, std::abs(pressure / at_estimate[i] - 1.0));
+  }
+  return largest;
+}
+
 }  // namespace
 
 double TimeStepController::chosen_dt() const {
@@ -59,6 +86,7 @@ double TimeStepController::chosen_dt() const {
 void TimeStepController::start(const Model& m) {
   critical_.estimate(m, kFirstPowerIterations, true);
   J_at_estimate_ = m.state.points.J;
+  pressure_at_estimate_ = pressures_if_stiffness_follows(m);
   metric_at_estimate_ = m.state.shape.stiffest.inverse_metric_trace;
   dt_ = chosen_dt();
   first_dt_ = dt_;
@@ -66,11 +94,13 @@ void TimeStepController::start(const Model& m) {
 
 double TimeStepController::next(const Model& m) {
   const State& s = m.state;
-  const bool volume_changed =
+  const bool volume_or_pressure_changed =
       s.step % kVolumeCheckEvery == 0 &&
       (largest_relative_change(s.points.J, J_at_estimate_) > kVolumeChangeForNewDt ||
        (!m.settings.dry &&
-        largest_porosity_change(s.points, J_at_estimate_) > kVolumeChangeForNewDt));
+        largest_porosity_change(s.points, J_at_estimate_) > kVolumeChangeForNewDt) ||
+       (!pressure_at_estimate_.empty() &&
+        largest_pressure_change(s.points, pressure_at_estimate_) > kPressureChangeForNewDt));
   // Where the points distort (a point nearing the edge of its neighbours' hull, as beside
   // a footing edge) the LME gradients, and omega_max with them, can grow within a few
   // steps: a critical dt 10 steps old let the drained footing at h = 0.15 m blow up. The
@@ -78,10 +108,12 @@ double TimeStepController::next(const Model& m) {
   // shrinks with it, and a growth by kMetricGrowthForNewDt calls a new estimate.
   const double metric = s.shape.stiffest.inverse_metric_trace;
   const bool stiffened = metric > kMetricGrowthForNewDt * metric_at_estimate_;
-  if (s.step > 0 && (s.step % time_.critical_dt_every == 0 || volume_changed || stiffened)) {
+  if (s.step > 0 &&
+      (s.step % time_.critical_dt_every == 0 || volume_or_pressure_changed || stiffened)) {
     critical_.estimate(m, stiffened ? kStiffenedPowerIterations : kUpdatePowerIterations,
                        stiffened);
     J_at_estimate_ = s.points.J;
+    pressure_at_estimate_ = pressures_if_stiffness_follows(m);
     metric_at_estimate_ = metric;
     dt_ = chosen_dt();
   }

@@ -1,7 +1,9 @@
 // The time step of the explicit loop: time.cfl times the critical time step of the power
 // iteration (or time.dt), re-estimated every time.critical_dt_every steps, when some point's
 // volume has changed by 5% since the last estimate, or when the largest LME gradients
-// (tr J^-1 of the stiffest point) have grown by 25%; between estimates dt follows that growth.
+// (tr J^-1 of the stiffest point) have grown by 25%, or, for Modified Cam-Clay (K = p'/kappa*),
+// when some point's mean effective pressure has changed by 10%; between estimates dt follows
+// the growth of tr J^-1.
 // The guards of docs/method.md "Guards that report": below 0.1 of the first dt the log and
 // summary.json name the point; below 0.01 the run stops as unstable.
 #pragma once
@@ -41,7 +43,7 @@ class TimeStepController {
   const std::optional<LowTimeStep>& low_dt() const { return low_dt_; }
   const CriticalTimeStep& critical() const { return critical_; }
 
-  // Everything above and the estimate's reference J and tr J^-1, for checkpoints.
+  // Everything above and the estimate's reference J, tr J^-1 and p', for checkpoints.
   void save(ArchiveWriter& ar) const { fields(ar, *this); }
   void load(ArchiveReader& ar) { fields(ar, *this); }
 
@@ -49,8 +51,8 @@ class TimeStepController {
   template <class Archive, class Self>
   static void fields(Archive& ar, Self& self) {
     ar.part(self.critical_);
-    ar(self.J_at_estimate_, self.metric_at_estimate_, self.dt_, self.first_dt_,
-       self.smallest_fraction_, self.low_dt_);
+    ar(self.J_at_estimate_, self.metric_at_estimate_, self.pressure_at_estimate_, self.dt_,
+       self.first_dt_, self.smallest_fraction_, self.low_dt_);
   }
 
   double chosen_dt() const;
@@ -59,6 +61,7 @@ class TimeStepController {
   bool progress_;
   CriticalTimeStep critical_;
   Array J_at_estimate_;
+  Array pressure_at_estimate_;  // p' of every point (Modified Cam-Clay only, else empty)
   double metric_at_estimate_ = 0.0;
   double dt_ = 0.0, first_dt_ = 0.0, smallest_fraction_ = 1.0;
   double step_dt_ = 0.0, dt_scale_ = 1.0;  // of the step being taken

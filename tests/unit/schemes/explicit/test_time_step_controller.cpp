@@ -12,6 +12,8 @@
 #include "step/critical_dt.hpp"
 #include "step/unstable.hpp"
 #include "support/block_model.hpp"
+#include "support/cam_clay_block.hpp"
+#include "support/physics_util.hpp"
 
 using namespace otm;
 
@@ -108,4 +110,45 @@ TEST(TimeStepController, BelowAHundredthOfTheFirstStepTheRunStops) {
   const std::string text = controller.unstable_message(m.state, "why");
   EXPECT_EQ(text.rfind("run unstable at step 0, t = 0.25 s, dt = ", 0), 0u) << text;
   EXPECT_EQ(text.substr(text.size() - 5), ": why");
+}
+
+// Modified Cam-Clay's bulk modulus p'/kappa* follows the stress: some point's p' changed by 10%
+// since the last estimate calls a new one (checked every 10 steps, like the volume), and with a
+// fluid softer than the skeleton (Q = 2.5 MPa, K = 5 MPa) a fourfold p' shortens the critical
+// step by about (11.5 / 26.5)^(1/2) = 0.66.
+TEST(TimeStepController, CamClayReestimatesWhenThePressureMoves) {
+  nlohmann::json j = test::cam_clay_block(1.0, 0.0, 1.0);
+  j["water"]["bulk_modulus"] = 1e6;
+  Model m = prepare_model(test::scene_from(j, "block"));
+  initialise(m);
+  const TimeSpec spec = time_spec(1.0);
+  TimeStepController controller(spec, false);
+  controller.start(m);
+  const double first = controller.critical().last();
+  Points& p = m.state.points;
+  const auto set_pressure = [&](double factor) {
+    for (std::size_t i = 0; i < p.count; ++i) {
+      const SymTensor tau{-factor * 1e5, -factor * 1e5, -factor * 1e5, 0.0};
+      p.sxx[i] = p.syy[i] = p.szz[i] = tau.xx / p.J[i];
+      const SymTensor b = elastic_b_for_stress(m.settings.material, tau);
+      p.be_xx[i] = b.xx;
+      p.be_yy[i] = b.yy;
+      p.be_zz[i] = b.zz;
+      p.be_xy[i] = b.xy;
+    }
+  };
+  set_pressure(1.05);
+  m.state.step = 10;
+  controller.next(m);
+  EXPECT_EQ(controller.critical().estimates(), 1);  // 5%: no new estimate
+  set_pressure(4.0);
+  m.state.step = 11;
+  controller.next(m);
+  EXPECT_EQ(controller.critical().estimates(), 1);  // not a step of the check
+  m.state.step = 20;
+  controller.next(m);
+  EXPECT_EQ(controller.critical().estimates(), 2);
+  const double ratio = controller.critical().last() / first;
+  RecordProperty("critical_dt_ratio", std::to_string(ratio));
+  EXPECT_NEAR(ratio, std::sqrt(11.5 / 26.5), 0.05);
 }
