@@ -219,6 +219,11 @@ std::string scheme_advice_report(const Scene& scene, const Derived& d, Model& m,
            "\"nodal\"\n";
     return out.str();
   }
+  if (scene.soil.model == SoilSpec::Model::modified_cam_clay) {
+    out << "  advice: explicit: the implicit scheme refuses soil.model = \"modified_cam_clay\" "
+           "(not yet supported)\n";
+    return out.str();
+  }
   bool full_dynamics = false;
   if (scene.has_water && std::isfinite(drainage_length))
     full_dynamics =
