@@ -253,11 +253,10 @@ Matrix3 DruckerPrager::principal_tangent(const Vector3& trial_strain, double coh
 }
 
 SymTensor DruckerPrager::update(const Tensor2& f, PlasticState& state, ReturnMode* mode) const {
-  const SymTensor trial = push_forward_elastic_b(f, state.elastic_b);  // b^e_tr = f b^e_k f^T
-  const InPlaneSpectrum principal = spectrum_of(trial);
-  const Vector3 trial_strain{0.5 * std::log(principal.value1), 0.5 * std::log(principal.value2),
-                             0.5 * std::log(trial.zz)};
-  const PrincipalReturn r = return_map(trial_strain, state.cohesion);
+  // b^e_tr = f b^e_k f^T
+  const PrincipalStrain trial = principal_strain_of(push_forward_elastic_b(f, state.elastic_b));
+  const InPlaneSpectrum& principal = trial.frame;
+  const PrincipalReturn r = return_map(trial.strain, state.cohesion);
   const Vector3& e = r.elastic_strain;
   state.elastic_b =
       compose(std::exp(2.0 * e[0]), std::exp(2.0 * e[1]), std::exp(2.0 * e[2]), principal);
@@ -275,20 +274,6 @@ SymTensor DruckerPrager::elastic_b_for_stress(const SymTensor& tau) const {
   for (int a = 0; a < 3; ++a) b[a] = std::exp(2.0 * (p / (3.0 * K) + (t[a] - p) / (2.0 * G)));
   return compose(b[0], b[1], b[2], principal);
 }
-
-namespace {
-// Principal log strains of b^e (in-plane pair, then zz) and the frame of the pair.
-struct PrincipalStrain {
-  Vector3 strain;
-  InPlaneSpectrum frame;
-};
-PrincipalStrain principal_strain_of(const SymTensor& elastic_b) {
-  const InPlaneSpectrum principal = spectrum_of(elastic_b);
-  return {{0.5 * std::log(principal.value1), 0.5 * std::log(principal.value2),
-           0.5 * std::log(elastic_b.zz)},
-          principal};
-}
-}  // namespace
 
 SymTensor DruckerPrager::stress_of(const SymTensor& elastic_b) const {
   const PrincipalStrain e = principal_strain_of(elastic_b);

@@ -4,6 +4,7 @@
 // conversions between b and the logarithmic strain eps = 1/2 ln b (coaxial with b).
 #pragma once
 
+#include <array>
 #include <cmath>
 
 #include "physics/materials/tensor.hpp"
@@ -41,6 +42,19 @@ inline SymTensor compose(double value1, double value2, double value3,
                          const InPlaneSpectrum& frame) {
   return {value1 * frame.cc + value2 * frame.ss, value1 * frame.ss + value2 * frame.cc, value3,
           (value1 - value2) * frame.cs};
+}
+
+// Principal log strains 1/2 ln b of b^e (the in-plane pair in the order of spectrum_of, then
+// zz) and the frame of the pair.
+struct PrincipalStrain {
+  std::array<double, 3> strain;
+  InPlaneSpectrum frame;
+};
+inline PrincipalStrain principal_strain_of(const SymTensor& elastic_b) {
+  const InPlaneSpectrum principal = spectrum_of(elastic_b);
+  return {{0.5 * std::log(principal.value1), 0.5 * std::log(principal.value2),
+           0.5 * std::log(elastic_b.zz)},
+          principal};
 }
 
 // a : b for plane-strain symmetric tensors (xy counted twice).

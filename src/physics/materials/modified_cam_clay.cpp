@@ -343,12 +343,10 @@ CamClayReturn ModifiedCamClay::return_map_with_tangent(const Vector3& trial_stra
 }
 
 CamClayStep ModifiedCamClay::update(const Tensor2& f, CamClayState& state) const {
-  const SymTensor trial = push_forward_elastic_b(f, state.elastic_b);
-  const InPlaneSpectrum principal = spectrum_of(trial);
-  const Vector3 trial_strain{0.5 * std::log(principal.value1), 0.5 * std::log(principal.value2),
-                             0.5 * std::log(trial.zz)};
+  const PrincipalStrain trial = principal_strain_of(push_forward_elastic_b(f, state.elastic_b));
+  const InPlaneSpectrum& principal = trial.frame;
   CamClayStep step;
-  step.principal = return_map(trial_strain, state.preconsolidation);
+  step.principal = return_map(trial.strain, state.preconsolidation);
   const CamClayReturn& r = step.principal;
   step.tau = compose(r.tau[0], r.tau[1], r.tau[2], principal);
   if (!r.converged) return step;
@@ -360,19 +358,6 @@ CamClayStep ModifiedCamClay::update(const Tensor2& f, CamClayState& state) const
   state.plastic_shear_strain += r.delta_shear;
   return step;
 }
-
-namespace {
-struct PrincipalStrain {
-  Vector3 strain;
-  InPlaneSpectrum frame;
-};
-PrincipalStrain principal_strain_of(const SymTensor& elastic_b) {
-  const InPlaneSpectrum principal = spectrum_of(elastic_b);
-  return {{0.5 * std::log(principal.value1), 0.5 * std::log(principal.value2),
-           0.5 * std::log(elastic_b.zz)},
-          principal};
-}
-}  // namespace
 
 SymTensor ModifiedCamClay::stress_of(const SymTensor& elastic_b) const {
   const PrincipalStrain e = principal_strain_of(elastic_b);
