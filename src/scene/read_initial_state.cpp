@@ -2,6 +2,7 @@
 // stress of the initial block.
 #include <cmath>
 
+#include "physics/materials/modified_cam_clay.hpp"
 #include "scene/block_readers.hpp"
 
 namespace otm::scene_reader {
@@ -39,17 +40,16 @@ void check_cam_clay_start(Scene& s, const Loc& stress_loc) {
         "compressive mean stress inside the yield surface");
   const std::array<double, 3>& t = *s.initial_effective_stress;
   const std::string given = "[" + fmt(t[0]) + ", " + fmt(t[1]) + ", " + fmt(t[2]) + "]";
-  const double mean = (t[0] + t[1] + t[2]) / 3.0, pressure = -mean;
+  const double pressure = ModifiedCamClay::mean_pressure(t);
   if (!(pressure > 0.0))
     stress_loc.fail(given + " has mean effective stress p' = " + fmt(pressure) +
                     " Pa; allowed a compressive mean stress, p' = -(sxx + syy + szz) / 3 > 0");
-  double squares = 0.0;
-  for (const double v : t) squares += (v - mean) * (v - mean);
-  const double q2 = 1.5 * squares, M = soil.critical_state_ratio;
+  const double q = ModifiedCamClay::deviatoric_stress(t), q2 = q * q;
+  const double M = soil.critical_state_ratio;
   const double pc = soil.preconsolidation_pressure;
   const double yield = q2 / (M * M) + pressure * (pressure - pc);
   if (yield > 1e-12 * pc * pc)
-    stress_loc.fail(given + " (p' = " + fmt(pressure) + " Pa, q = " + fmt(std::sqrt(q2)) +
+    stress_loc.fail(given + " (p' = " + fmt(pressure) + " Pa, q = " + fmt(q) +
                     " Pa) lies outside the yield surface of soil.preconsolidation_pressure " +
                     fmt(pc) + " Pa; allowed a stress with q^2 / M^2 + p' (p' - p'_c0) <= 0");
   // The initial tangent bulk modulus p'_0 / kappa* (derive(), check and the wave speeds).

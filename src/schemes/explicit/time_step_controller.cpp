@@ -54,14 +54,17 @@ double largest_porosity_change(const Points& p, const Array& J_at_estimate) {
   return largest;
 }
 
-// p' = -J tr(sigma')/3 of every point (the Kirchhoff mean pressure) for a model whose bulk
-// modulus follows it, else nothing.
+// p' = -J tr(sigma')/3 of point i (the Kirchhoff mean pressure).
+double mean_effective_pressure(const Points& p, std::size_t i) {
+  return -p.J[i] * (p.sxx[i] + p.syy[i] + p.szz[i]) / 3.0;
+}
+
+// p' of every point for a model whose bulk modulus follows it, else nothing.
 Array pressures_if_stiffness_follows(const Model& m) {
   if (!std::holds_alternative<ModifiedCamClay>(m.settings.material)) return {};
   const Points& p = m.state.points;
   Array out(p.count);
-  for (std::size_t i = 0; i < p.count; ++i)
-    out[i] = -p.J[i] * (p.sxx[i] + p.syy[i] + p.szz[i]) / 3.0;
+  for (std::size_t i = 0; i < p.count; ++i) out[i] = mean_effective_pressure(p, i);
   return out;
 }
 
@@ -71,8 +74,9 @@ double largest_pressure_change(const Points& p, const Array& at_estimate) {
   const long n = static_cast<long>(at_estimate.size());
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (long i = 0; i < n; ++i) {
-    const double pressure = -p.J[i] * (p.sxx[i] + p.syy[i] + p.szz[i]) / 3.0;
-    largest = std::max(largest, std::abs(pressure / at_estimate[i] - 1.0));
+    largest = std::max(
+        largest,
+        std::abs(mean_effective_pressure(p, static_cast<std::size_t>(i)) / at_estimate[i] - 1.0));
   }
   return largest;
 }
