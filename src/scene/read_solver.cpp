@@ -11,6 +11,8 @@ SolverSpec parse_solver(const json& j, const Loc& loc) {
   using P = SolverSpec::PressureSmoothing;
   static const EnumTable<P> kSmoothing = {
       {"none", P::none}, {"nodal", P::nodal}, {"projection", P::projection}};
+  using V = SolverSpec::VolumeSmoothing;
+  static const EnumTable<V> kVolume = {{"none", V::none}, {"nodal", V::nodal}};
   using I = SolverSpec::Integration;
   static const EnumTable<I> kIntegration = {{"point", I::point}, {"consistent", I::consistent}};
   using S = SolverSpec::Scheme;
@@ -19,7 +21,7 @@ SolverSpec parse_solver(const json& j, const Loc& loc) {
         {"drag", "pressure_smoothing", "integration", "energy_growth_limit", "mass_damping",
          "scheme", "newmark_gamma", "newmark_beta", "newton_tolerance",
          "newton_increment_tolerance", "newton_max_iterations", "newton_reuse_ratio",
-         "dt_floor_fraction", "pressure_fluctuation_modulus"});
+         "dt_floor_fraction", "pressure_fluctuation_modulus", "volume_smoothing"});
   SolverSpec s;
   s.scheme = o.enumeration_or("scheme", kScheme, s.scheme);
   s.newmark_gamma = o.number_or("newmark_gamma", s.newmark_gamma);
@@ -61,6 +63,7 @@ SolverSpec parse_solver(const json& j, const Loc& loc) {
   s.integration = o.enumeration_or("integration", kIntegration, s.integration);
   s.drag = o.enumeration_or("drag", kDrag, s.drag);
   s.pressure_smoothing = o.enumeration_or("pressure_smoothing", kSmoothing, s.pressure_smoothing);
+  s.volume_smoothing = o.enumeration_or("volume_smoothing", kVolume, s.volume_smoothing);
   if (const auto modulus = o.optional_number("pressure_fluctuation_modulus")) {
     const Loc key = o.at("pressure_fluctuation_modulus");
     if (s.pressure_smoothing != SolverSpec::PressureSmoothing::projection)

@@ -62,6 +62,11 @@ void check_implicit(const Scene& s, const Obj& root) {
   // The nodal projection makes a point's pressure depend on the increments at the nodes of every
   // point that shares a node with it: its tangent couples nodes two supports apart, outside the
   // node-pair pattern the implicit tangent is assembled in (schemes/implicit/newton.hpp).
+  if (s.solver.volume_smoothing == SolverSpec::VolumeSmoothing::nodal)
+    (solver / "volume_smoothing")
+        .fail("\"nodal\" is not modelled" + why +
+              ": like pressure_smoothing = \"nodal\" its tangent couples nodes two supports "
+              "apart; allowed \"none\"");
   if (s.solver.pressure_smoothing == SolverSpec::PressureSmoothing::nodal)
     (solver / "pressure_smoothing")
         .fail("\"nodal\" is not modelled" + why +

@@ -158,6 +158,11 @@ struct SolverSpec {
   // the shear modulus G; a point's share of the nodal part is alpha = Q / (Q + M_f), so 0 is
   // the full projection (alpha = 1).
   double pressure_fluctuation_modulus = 0.0;
+  // Volume change of phase 3 as the points' gradients give it (none), or projected onto the
+  // nodes and interpolated back, the point's F scaled to it (nodal: F-bar with a nodal
+  // average; docs/decisions/0021), against volumetric locking at the undrained limit.
+  enum class VolumeSmoothing { none, nodal };
+  VolumeSmoothing volume_smoothing = VolumeSmoothing::none;
   // Point quadrature of the nodal forces as it is (point), or with the test-function gradients
   // corrected per node so that a uniform stress balances its traction exactly (consistent;
   // core/integration_correction.hpp, input/README.md "solver").

@@ -17,6 +17,9 @@ void advance_configuration(State& state, const Settings& settings, const Boundar
     move_and_deform(state.nodes, state.points, state.shape, scratch.delta_ln_J, scratch.delta_div_w,
                     !settings.dry, settings.lme.metric, settings.lme.reuse_tolerance > 0.0);
   });
+  if (settings.volume_smoothing)
+    timed(seconds, kDeform,
+          [&] { smooth_volume_change(state.points, state.shape, scratch.delta_ln_J, scratch); });
   if (!settings.dry) {  // dry: p stays 0
     timed(seconds, kPorePressure, [&] {
       if (settings.hold_pore_pressure) {

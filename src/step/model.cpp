@@ -188,6 +188,7 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.settings.drag_gamma = drag_gamma(scene.solver.drag);
   m.settings.nodal_pressure_smoothing =
       scene.solver.pressure_smoothing == SolverSpec::PressureSmoothing::nodal;
+  m.settings.volume_smoothing = scene.solver.volume_smoothing == SolverSpec::VolumeSmoothing::nodal;
   m.settings.pressure_projection = scene.has_water && scene.solver.pressure_smoothing ==
                                                           SolverSpec::PressureSmoothing::projection;
   m.settings.fluctuation_modulus =
@@ -269,7 +270,8 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
         {mesh.boundaries.at(load.boundary).segments, load.traction, load.time_function});
   }
 
-  m.scratch.resize(np, nn, m.settings.nodal_pressure_smoothing, m.settings.pressure_projection);
+  m.scratch.resize(np, nn, m.settings.nodal_pressure_smoothing, m.settings.pressure_projection,
+                   m.settings.volume_smoothing);
   m.caches.resize(np);
   return m;
 }

@@ -30,6 +30,12 @@ void deform(Points& points, const Nodes& nodes, ShapeTable& shape, Array& delta_
 // 2 and 3 in one pass over the shape table, with the results of move() then deform().
 void move_and_deform(Nodes& nodes, Points& points, ShapeTable& shape, Array& delta_ln_J,
                      Array& delta_div_w, bool with_water, LmeMetric metric, bool push_shape);
+// 3' (solver.volume_smoothing = "nodal"): the step's volume changes d ln J projected onto the
+//    nodes with the shape functions of the step start, dT_a = sum N d ln J V / sum N V, and
+//    interpolated back; each point's F and dF are scaled in plane so that their step's d ln J
+//    is the interpolated one (F-bar), and J, V and n follow. A uniform d ln J is kept exactly.
+void smooth_volume_change(Points& points, const ShapeTable& shape, Array& delta_ln_J,
+                          Scratch& scratch);
 // 4. Pore pressure dp = -Q(n) (d ln J + d div w) with the porosity of phase 3. In the drained
 //    settling of the geostatic stage (Settings::hold_pore_pressure) p is held instead.
 void update_pore_pressure(Points& points, const Array& delta_ln_J, const Array& delta_div_w,

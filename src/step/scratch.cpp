@@ -5,7 +5,7 @@
 namespace otm {
 
 void Scratch::resize(std::size_t np, std::size_t nn, bool nodal_pressure_smoothing,
-                     bool pressure_projection) {
+                     bool pressure_projection, bool volume_smoothing) {
   for (Array* a : {&delta_ln_J, &delta_div_w, &point_mass, &point_water_mass,
                    &point_water_mass_over_n, &point_drag, &plastic_dissipation}) {
     a->assign(np, 0.0);
@@ -19,6 +19,10 @@ void Scratch::resize(std::size_t np, std::size_t nn, bool nodal_pressure_smoothi
          {&projected_fraction, &projection_weight, &projection_compliance, &projection_strain})
       a->assign(np, 0.0);
     node_pressure_increment.assign(nn, 0.0);
+  }
+  if (volume_smoothing) {
+    volume_change_V.assign(np, 0.0);
+    node_volume_change.assign(nn, 0.0);
   }
   for (Array& f : drag_force) f.assign(nn, 0.0);
   for (Array& f : damping_force) f.assign(nn, 0.0);

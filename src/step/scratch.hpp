@@ -21,6 +21,8 @@ struct Scratch {
   // Phase 4 with the pressure projection, per point from the step start (before phase 3):
   // alpha, V alpha and V alpha / Q; then V alpha (d ln J + d div w) of the step.
   Array projected_fraction, projection_weight, projection_compliance, projection_strain;
+  // Phase 3 with volume smoothing: point V d ln J, and its nodal projection.
+  Array volume_change_V, node_volume_change;
   Array plastic_dissipation;  // phase 7: V0 tau : delta eps^p of the step per point [J/m]
 
   // Drag force on the relative flow (x, y) of the current step, for the energy balance.
@@ -32,7 +34,7 @@ struct Scratch {
 
   // Sized for np points and nn nodes, zero.
   void resize(std::size_t np, std::size_t nn, bool nodal_pressure_smoothing,
-              bool pressure_projection = false);
+              bool pressure_projection = false, bool volume_smoothing = false);
 };
 
 }  // namespace otm

@@ -22,6 +22,7 @@ struct Settings {
 
   double drag_gamma = 0.5;  // drag at wdot_pred + drag_gamma dt wddot (reference §6.3)
   bool nodal_pressure_smoothing = false;  // solver.pressure_smoothing = "nodal"
+  bool volume_smoothing = false;          // solver.volume_smoothing = "nodal"
   // solver.pressure_smoothing = "projection": p = p0 + local part + alpha sum N (nodal part)
   // (State::pressure_parts), alpha = Q / (Q + fluctuation_modulus), 1 when it is 0.
   bool pressure_projection = false;

@@ -213,6 +213,12 @@ TEST(SceneErrors, ImplicitSchemeRequirements) {
   json smoothing = j;
   smoothing["solver"]["pressure_smoothing"] = "nodal";
   expect_error_at(smoothing, "solver.pressure_smoothing", "couples nodes two supports apart");
+  json volume = j;
+  volume["solver"]["volume_smoothing"] = "nodal";
+  expect_error_at(volume, "solver.volume_smoothing", "couples nodes two supports apart");
+  volume["solver"]["scheme"] = "explicit";
+  EXPECT_EQ(otm::parse_scene(volume.dump(), "scene.json").solver.volume_smoothing,
+            otm::SolverSpec::VolumeSmoothing::nodal);
   // Mass damping is in the implicit residual and tangent.
   json damping = j;
   damping["solver"]["mass_damping"] = 2.0;
