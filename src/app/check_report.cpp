@@ -110,7 +110,21 @@ std::string pore_pressure_report(const Scene& scene, const Derived& d, double sp
     }
   }
   out << "  pressure setting: solver.pressure_smoothing = " << setting << "\n";
-  if (u.near && solver.pressure_smoothing == SolverSpec::PressureSmoothing::none)
+  const bool volume_smoothing = solver.volume_smoothing == SolverSpec::VolumeSmoothing::nodal;
+  out << "  volume setting: solver.volume_smoothing = "
+      << (volume_smoothing ? "\"nodal\" (the points' volume changes averaged over the nodes)"
+                           : "\"none\"")
+      << "\n";
+  // A soil whose strength follows its volume needs every point undrained, which the projection
+  // does not give (docs/decisions/0021).
+  const bool volume_dependent = scene.soil.model == SoilSpec::Model::modified_cam_clay;
+  if (u.near && volume_dependent && !volume_smoothing)
+    out << "    the point update locks here, and with \"projection\" single points drain into\n"
+           "    their neighbours, which a Cam-Clay soil feels; volume_smoothing = \"nodal\"\n"
+           "    keeps every point undrained "
+           "(docs/decisions/0021-undrained-footing-and-volume-smoothing.md)\n";
+  else if (u.near && !volume_smoothing &&
+           solver.pressure_smoothing == SolverSpec::PressureSmoothing::none)
     out << "    the point update checkerboards and locks here; \"projection\" stabilises it\n"
            "    (docs/decisions/0014-pore-pressure-stabilisation.md)\n";
   return out.str();

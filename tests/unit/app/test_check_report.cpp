@@ -153,6 +153,26 @@ TEST(CheckReport, EmbankmentsAreNearTheUndrainedLimit) {
   EXPECT_NE(point_update.find("\"projection\" stabilises it"), std::string::npos) << point_update;
 }
 
+// The undrained Cam-Clay footing is near the limit; without its volume smoothing the report
+// advises it, instead of the projection, which lets single points drain (decision 0021).
+TEST(CheckReport, UndrainedCamClayIsAdvisedVolumeSmoothing) {
+  const std::string text = report_of("input/footing_undrained_mcc.json", {}, 1e-4);
+  EXPECT_NE(text.find("near the undrained limit: yes"), std::string::npos) << text;
+  EXPECT_NE(text.find("volume setting: solver.volume_smoothing = \"nodal\""), std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("keeps every point undrained"), std::string::npos) << text;
+  for (const char* smoothing : {"none", "projection"}) {
+    const std::string advised = report_of(
+        "input/footing_undrained_mcc.json",
+        {"solver.volume_smoothing=none", std::string("solver.pressure_smoothing=") + smoothing},
+        1e-4);
+    EXPECT_NE(advised.find("volume_smoothing = \"nodal\"\n    keeps every point undrained"),
+              std::string::npos)
+        << advised;
+    EXPECT_EQ(advised.find("stabilises it"), std::string::npos) << advised;
+  }
+}
+
 // The thresholds: Pi1 at h below 1, and Q / D of at least 1 or a plastic soil.
 TEST(CheckReport, UndrainedLimitThresholds) {
   const Scene embankment = load_scene(source("input/embankment_contractant.json"));
