@@ -67,8 +67,11 @@ NewtonPerStep newton_per_step(const Scene& scene) {
   // Drucker-Prager, saturated: the footing psi = 20 deg, h = 0.2 m, 5 mm/s, dt = 0.5 s to
   // t = 20 s (e8d7f33: 323 iterations, 13 fresh tangents in 40 steps); dry: the drained footing
   // at h = 0.2 m, dt = 0.1 s to s/B = 0.53 (939 iterations, 162 fresh tangents in 107 steps).
+  // Modified Cam-Clay: the undrained block of CamClayImplicit.*, dt = 5 ms to t = 0.475 s
+  // (805 and 831 iterations, 18 and 17 fresh tangents in 95 steps at R0 = 1 and 1.5).
   if (scene.soil.model == SoilSpec::Model::drucker_prager)
     return scene.has_water ? NewtonPerStep{8.1, 0.33} : NewtonPerStep{8.8, 1.5};
+  if (scene.soil.model == SoilSpec::Model::modified_cam_clay) return {8.6, 0.18};
   return {1.4, 0.01};
 }
 
@@ -217,11 +220,6 @@ std::string scheme_advice_report(const Scene& scene, const Derived& d, Model& m,
   if (scene.solver.pressure_smoothing == SolverSpec::PressureSmoothing::nodal) {
     out << "  advice: explicit: the implicit scheme refuses solver.pressure_smoothing = "
            "\"nodal\"\n";
-    return out.str();
-  }
-  if (scene.soil.model == SoilSpec::Model::modified_cam_clay) {
-    out << "  advice: explicit: the implicit scheme refuses soil.model = \"modified_cam_clay\" "
-           "(not yet supported)\n";
     return out.str();
   }
   bool full_dynamics = false;

@@ -52,11 +52,6 @@ namespace {
 void check_implicit(const Scene& s, const Obj& root) {
   const std::string why = " with solver.scheme = \"implicit\"";
   const Loc solver = root.at("solver");
-  if (s.soil.model == SoilSpec::Model::modified_cam_clay)
-    (solver / "scheme")
-        .fail(
-            "\"implicit\" with soil.model \"modified_cam_clay\" is not yet supported (a later "
-            "stage of issue 26 adds its tangent); allowed \"explicit\"");
   if (!s.time.dt)
     (root.at("time") / "dt").fail("missing required key" + why + "; allowed a fixed step > 0");
   // The nodal projection makes a point's pressure depend on the increments at the nodes of every

@@ -48,7 +48,8 @@ StateStep point_kirchhoff_stress(Points& p, const Material& material, Scratch& s
 }
 
 // Point i takes the return r its step has already evaluated (the implicit scheme's converged
-// iterate): the state, mode and dissipation of r, the step's incremental gradient consumed.
+// iterate, so r.converged): the state (p'_c too), mode and dissipation of r, the step's
+// incremental gradient consumed.
 SymTensor commit_return(Points& p, Scratch& scratch, long i, const StateReturn& r) {
   p.be_xx[i] = r.state.elastic_b.xx;
   p.be_yy[i] = r.state.elastic_b.yy;
@@ -56,6 +57,7 @@ SymTensor commit_return(Points& p, Scratch& scratch, long i, const StateReturn& 
   p.be_xy[i] = r.state.elastic_b.xy;
   p.cohesion[i] = r.state.cohesion;
   p.plastic_strain[i] = r.state.plastic_strain;
+  p.preconsolidation[i] = r.state.preconsolidation;
   p.return_mode[i] = static_cast<std::int8_t>(r.mode);
   p.dFxx[i] = p.dFyy[i] = 1.0;
   p.dFxy[i] = p.dFyx[i] = 0.0;

@@ -2,13 +2,16 @@
 // Terzaghi's column, where the consolidation time spans about 1e5 explicit steps; explicit for
 // ZCB P4 (zone III: Newmark needs 400 steps per period there, under two explicit critical steps
 // each) and for the shaken embankment (40 steps per period of the 5 Hz shaking are 2.3 explicit
-// steps each, and a Drucker-Prager Newton step costs several).
+// steps each, and a Drucker-Prager Newton step costs several); a Modified Cam-Clay scene is timed
+// with both schemes.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "app/check_report.hpp"
 #include "scene/scene.hpp"
+#include "support/cam_clay_block.hpp"
+#include "support/physics_util.hpp"
 
 using namespace otm;
 
@@ -46,6 +49,19 @@ TEST(SchemeAdvice, EmbankmentIsExplicitUnderItsShaking) {
   const std::string report = report_of("embankment.json");
   EXPECT_EQ(advice_of(report).rfind("  advice: explicit, ", 0), 0u) << report;
   EXPECT_NE(report.find("40 steps per period of base_acceleration"), std::string::npos) << report;
+}
+
+// Modified Cam-Clay: the implicit scheme takes it, so check times both schemes on it (the
+// undrained block of tests/support/cam_clay_block.hpp) instead of advising explicit unasked.
+TEST(SchemeAdvice, CamClayBlockIsTimedWithBothSchemes) {
+  const std::string report =
+      check_report(test::scene_from(test::cam_clay_block(1.0, 0.25, 0.475), "cam_clay_block"));
+  const std::string advice = advice_of(report);
+  EXPECT_EQ(advice.find("refuses"), std::string::npos) << report;
+  EXPECT_EQ(advice.find("timing the schemes failed"), std::string::npos) << report;
+  EXPECT_TRUE(advice.rfind("  advice: implicit, about ", 0) == 0 ||
+              advice.rfind("  advice: explicit, ", 0) == 0)
+      << report;
 }
 
 TEST(SchemeAdvice, CheckWithoutAdviceLeavesTheBlockOut) {

@@ -48,11 +48,14 @@ enum class ReturnMode : int { elastic = 0, classical = 1, apex = 2, cutoff = 3 }
 
 // Per-point state: elastic left Cauchy-Green tensor (plane strain, zz kept), current cohesion
 // and equivalent plastic strain. Start from DruckerPrager::initial_state() (cohesion = c0), or
-// set elastic_b from elastic_b_for_stress for a prestressed point.
+// set elastic_b from elastic_b_for_stress for a prestressed point. The state-based path of the
+// implicit scheme (state_return.hpp) carries Modified Cam-Clay's p'_c in preconsolidation (0
+// for the other models, which leave it alone) and its plastic shear strain in plastic_strain.
 struct PlasticState {
   SymTensor elastic_b{1.0, 1.0, 1.0, 0.0};
   double cohesion = 0.0;
   double plastic_strain = 0.0;
+  double preconsolidation = 0.0;  // p'_c [Pa] of Modified Cam-Clay
 };
 
 // Result of the return map in principal space.

@@ -63,7 +63,8 @@ inline StateStep advance_state(const Material& m, const Tensor2& f, PlasticState
   return {std::get<Hencky>(m).update(f, state)};
 }
 
-// The same for the models whose state PlasticState holds (Hencky, Drucker-Prager).
+// The same for the models whose return always converges (Hencky, Drucker-Prager). Modified
+// Cam-Clay takes the overload above or state_return.hpp, which report its convergence flag.
 inline SymTensor advance_state(const Material& m, const Tensor2& f, PlasticState& state,
                                ReturnMode* mode) {
   if (std::holds_alternative<ModifiedCamClay>(m))
@@ -77,15 +78,15 @@ inline SymTensor advance_state(const Material& m, const Tensor2& f, PlasticState
 // if tangent is not null. The implicit scheme's residual and tangent reach every state-based
 // model through this alone (physics/materials/state_return.hpp): a new isotropic model needs
 // its return map and this principal tangent, nothing in spatial form.
-// Modified Cam-Clay is not reached: the implicit scheme refuses it (scene.cpp check_implicit)
-// until its p'_c and convergence flag have a place in StateReturn.
+// Modified Cam-Clay, whose return reads and advances p'_c and can fail to converge, is reached
+// through its own return_map_with_tangent in state_return.cpp, not through this function.
 inline PrincipalReturn principal_return(const Material& m,
                                         const std::array<double, 3>& trial_strain, double cohesion,
                                         std::array<double, 9>* tangent) {
   if (const auto* dp = std::get_if<DruckerPrager>(&m))
     return dp->return_map_with_tangent(trial_strain, cohesion, tangent);
   if (std::holds_alternative<ModifiedCamClay>(m))
-    throw std::logic_error("principal_return: Modified Cam-Clay has no implicit path yet");
+    throw std::logic_error("principal_return: Modified Cam-Clay needs its p'_c (state_return)");
   return std::get<Hencky>(m).principal_return(trial_strain, cohesion, tangent);
 }
 

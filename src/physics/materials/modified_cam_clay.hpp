@@ -2,8 +2,9 @@
 // F = F^e F^p, b^e advanced by the incremental deformation gradient like Drucker-Prager (§7.1),
 // and a return map in principal logarithmic elastic strains with associated flow.
 //
-// Stage 1 of issue 26: the model and its element tests only. It is not yet a member of the
-// Material variant (material.hpp), so no scene can reach it.
+// A member of the Material variant (material.hpp): the explicit scheme advances it through
+// update() (material.hpp advance_state), the implicit scheme through return_map_with_tangent
+// in state_return.hpp, whose principal tangent becomes the spatial one there.
 //
 // Signs: tau is tension positive (§0). The model works with p' = -tr(tau)/3 (compression
 // positive), q = sqrt(3/2) ||dev tau||, eps_v = eps_1 + eps_2 + eps_3 (ln J, negative in
@@ -32,8 +33,9 @@
 //   isotropic trial ends on the cap in closed form. The final (x, u) must satisfy both
 //   residuals, |r_flow| <= tol (|x| + d gamma (2 p' + p'_c)) and
 //   |r_yield| <= tol; otherwise the result says converged = false and update() leaves the state
-//   alone. Nothing is capped silently: the caller decides (stage 2: the explicit run stops, the
-//   implicit step halves). The tangent differentiates the two residuals at the solution.
+//   alone. Nothing is capped silently: the caller decides (the explicit run stops naming the
+//   point; the implicit scheme fails the Newton step and halves dt). The tangent differentiates
+//   the two residuals at the solution.
 // - p' -> 0: the elastic law keeps p' > 0 for every finite strain (|eps_v^e| < 700 kappa*,
 //   beyond which exp under- or overflows; J = e^{+-14} for kappa* = 0.02), so a dilating point
 //   approaches the stress-free state asymptotically. Dilation on the dry side softens p'_c;

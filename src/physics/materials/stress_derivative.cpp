@@ -76,7 +76,7 @@ SymTensor kirchhoff_stress_derivative(const Material& m, const SymTensor& b, con
                                       double cohesion) {
   if (is_state_based(m)) {
     SpatialTangent t;
-    state_return_of_trial(m, b, {b, cohesion, 0.0}, &t);
+    state_return_of_trial(m, b, {b, cohesion, 0.0, cohesion}, &t);
     return t.apply(db);
   }
   if (const auto* nh = std::get_if<NeoHookeanCompaction>(&m)) {

@@ -1,9 +1,10 @@
 // The material part of the implicit scheme's consistent tangent: the directional derivative of
 // the Kirchhoff stress with respect to the left Cauchy-Green tensor, dtau = (d tau / d b)[db],
 // for an in-plane db (db.zz = 0: plane strain, F_zz = 1).
-//   State-based isotropic models (Hencky, Drucker-Prager): tau = sum tau_A(eps^tr) n_A (x) n_A
-//     of the trial b = sum b_A n_A (x) n_A, eps^tr_A = ln(b_A) / 2 (b_zz kept), tau_A the
-//     return map of the committed state. In the principal frame of b (Q^T db Q = d):
+//   State-based isotropic models (Hencky, Drucker-Prager, Modified Cam-Clay):
+//     tau = sum tau_A(eps^tr) n_A (x) n_A of the trial b = sum b_A n_A (x) n_A,
+//     eps^tr_A = ln(b_A) / 2 (b_zz kept), tau_A the return map of the committed state. In the
+//     principal frame of b (Q^T db Q = d):
 //       (Q^T dtau Q)_AA = sum_B (d tau_A / d eps_B) d_BB / (2 b_B)            (the return's block)
 //       (Q^T dtau Q)_12 = [(tau_1 - tau_2) / (eps_1 - eps_2)] [(eps_1 - eps_2) / (b_1 - b_2)] d_12
 //     (the spin terms), the second factor the Daleckii-Krein divided difference of ln(b) / 2,
@@ -53,7 +54,8 @@ SpatialTangent principal_spatial_tangent(const InPlaneSpectrum& frame,
 
 // dtau at b in the direction db (db.zz ignored: it is 0 in plane strain). For the state-based
 // models b is the trial b^e = dF b^e_n dF^T with its b_zz and cohesion the committed c_n (the
-// return map's); for the total models b = F F^T with b_zz = 1 and cohesion is not used.
+// return map's; for Modified Cam-Clay the committed p'_c); for the total models b = F F^T with
+// b_zz = 1 and cohesion is not used.
 SymTensor kirchhoff_stress_derivative(const Material& m, const SymTensor& b, const SymTensor& db,
                                       double cohesion);
 

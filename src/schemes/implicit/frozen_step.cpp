@@ -232,9 +232,12 @@ PointIterate evaluate(const FrozenStep& s, std::size_t p, const Eigen::VectorXd&
   const double J = r.J_d * pt.J[p];
   r.n = porosity_from_J(pt.porosity0[p], J);
   if (is_state_based(set.material)) {
-    // The return from the committed state (b^e_n, c_n, plastic strain), which stays as it is.
-    const PlasticState committed{
-        {pt.be_xx[p], pt.be_yy[p], pt.be_zz[p], pt.be_xy[p]}, pt.cohesion[p], pt.plastic_strain[p]};
+    // The return from the committed state (b^e_n, c_n, plastic strain, p'_c), which stays as it
+    // is.
+    const PlasticState committed{{pt.be_xx[p], pt.be_yy[p], pt.be_zz[p], pt.be_xy[p]},
+                                 pt.cohesion[p],
+                                 pt.plastic_strain[p],
+                                 pt.preconsolidation[p]};
     r.state = state_return(set.material, r.dF, committed, with_tangent ? &r.dtau_db : nullptr);
     r.b = r.state.trial_b;
     r.tau = r.state.tau;

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/fields.hpp"
+#include "core/format.hpp"
 #include "schemes/implicit/dof_map.hpp"
 
 namespace otm {
@@ -222,6 +224,17 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
       scale = ordered_norm(size_r);
     });
   };
+  // A return map that did not converge at an iterate (Modified Cam-Clay) fails the step: its
+  // stress is a last iterate's, and the caller retries with a smaller dt.
+  const auto return_map_failed = [&](const std::vector<StateReturn>& at) {
+    for (std::size_t p = 0; p < at.size(); ++p) {
+      if (at[p].converged) continue;
+      report.failure = format("the return map of %s did not converge at iteration %d",
+                              point_label(step.start.points, p).c_str(), report.iterations);
+      return true;
+    }
+    return false;
+  };
   const auto converged = [&]() {
     report.converged = true;
     report.residual = std::move(R);
@@ -231,6 +244,7 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
   double norm = 0.0;
   evaluate(x, R, returns, norm, report.force_scale);
   report.residual_norms.push_back(norm);
+  if (return_map_failed(returns)) return report;
   const double resolution = coordinate_resolution(step.start.nodes);
   const auto small = [&](double residual, double scale) {
     return residual <= settings.residual_tolerance * scale || residual <= settings.residual_floor;
@@ -271,6 +285,7 @@ NewtonReport solve_frozen_step(const FrozenStep& step, const std::vector<char>& 
       }
       double trial_norm = 0.0, trial_scale = 0.0;
       evaluate(trial, trial_R, trial_returns, trial_norm, trial_scale);
+      if (return_map_failed(trial_returns)) return report;
       if ((std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm) || cut == 10) {
         gave_up = cut == 10;
         x = trial;

@@ -20,6 +20,12 @@
 // The line search halves the step while the residual norm does not fall by 1e-4 of the step
 // fraction, at most 10 times.
 //
+// A point whose return map does not converge at an iterate (Modified Cam-Clay, StateReturn
+// converged = false), the start or a line-search trial, ends the solve unconverged at once,
+// naming the point in the failure: its stress is a last iterate's, not a solution of the
+// material's equations, and no iterate built on it is committed. The implicit scheme then
+// retries the step with dt halved, as for any Newton failure.
+//
 // The tangent's factorisation is kept from iteration to iteration and from step to step
 // (NewtonWorkspace): an iteration solves with the kept factors, and the next one assembles and
 // factorises the tangent afresh at its iterate when the last iteration's residual norm fell to

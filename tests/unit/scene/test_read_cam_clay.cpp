@@ -1,7 +1,8 @@
 // soil.model "modified_cam_clay" in the scene reader (scene/read_soil.cpp,
 // read_initial_state.cpp, scene.cpp): its keys and their ranges, the initial.effective_stress it
-// needs (compressive, inside the yield surface), the geostatic stage and the implicit scheme it
-// refuses for now, and the initial tangent bulk modulus p'_0 / kappa* that derive() reports.
+// needs (compressive, inside the yield surface), the geostatic stage it refuses for now, the
+// implicit scheme it takes, and the initial tangent bulk modulus p'_0 / kappa* that derive()
+// reports.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -103,7 +104,7 @@ TEST(CamClayScene, NeedsACompressiveInitialStressInsideTheYieldSurface) {
   EXPECT_NO_THROW(parse(j));
 }
 
-TEST(CamClayScene, GeostaticStageAndImplicitSchemeAreNotYetSupported) {
+TEST(CamClayScene, GeostaticStageIsNotYetSupported) {
   json j = clay();
   j.erase("initial");
   j["gravity"] = {0, -9.81};
@@ -111,9 +112,16 @@ TEST(CamClayScene, GeostaticStageAndImplicitSchemeAreNotYetSupported) {
                         {"water_table", 1},
                         {"settling", {{"mass_damping", 20}, {"max_time", 5}}}};
   expect_error_at(j, "initial_state.type", "is not yet supported");
-  j = clay();
+}
+
+// The implicit scheme takes Modified Cam-Clay (its consistent tangent through
+// physics/materials/state_return.hpp); it still needs time.dt.
+TEST(CamClayScene, ImplicitSchemeIsAccepted) {
+  json j = clay();
   j["solver"]["scheme"] = "implicit";
+  expect_error_at(j, "time.dt", "missing required key with solver.scheme = \"implicit\"");
   j["time"]["dt"] = 0.01;
-  expect_error_at(j, "solver.scheme",
-                  "\"implicit\" with soil.model \"modified_cam_clay\" is not yet supported");
+  const Scene s = parse(j);
+  EXPECT_EQ(s.solver.scheme, otm::SolverSpec::Scheme::implicit);
+  EXPECT_EQ(s.soil.model, SoilSpec::Model::modified_cam_clay);
 }

@@ -15,7 +15,8 @@
 // returned stresses) and the branch's own part of the principal block are each at least 1e-3
 // of the largest entry (asserted), so that leaving either out fails the check. The footing
 // soil (reference §4, SI units): K = 8.333 MPa, G = 3.846 MPa, c0 = 100 kPa, phi = 20 deg,
-// plane-strain cone.
+// plane-strain cone. Modified Cam-Clay through the same path (CamClay*): elastic, wet and dry
+// side, the p'_c floor, nearly equal stretches, and a sheared non-coaxial step chained to dF.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -142,8 +143,10 @@ struct Check {
   ReturnMode mode = ReturnMode::elastic;
 };
 
-SymTensor tau_of(const Material& m, const SymTensor& b, double cohesion, ReturnMode* mode) {
-  const StateReturn r = state_return_of_trial(m, b, {b, cohesion, 0.0});
+SymTensor tau_of(const Material& m, const SymTensor& b, const PlasticState& committed,
+                 ReturnMode* mode) {
+  const StateReturn r = state_return_of_trial(m, b, committed);
+  EXPECT_TRUE(r.converged);
   if (mode) *mode = r.mode;
   return r.tau;
 }
@@ -152,23 +155,28 @@ SymTensor tau_of(const Material& m, const SymTensor& b, double cohesion, ReturnM
 // symmetric shear; the branch must be the same at every perturbed b (a margin from its
 // boundaries). The spin term is the response of the principal-frame shear to its own
 // direction, n1 (x) n2 + n2 (x) n1, which only the spin term carries.
-Check check(const Material& m, const SymTensor& b, double cohesion) {
+Check check(const Material& m, const SymTensor& b, const PlasticState& committed) {
   Check out;
   SpatialTangent t;
-  const StateReturn r = state_return_of_trial(m, b, {b, cohesion, 0.0}, &t);
+  const StateReturn r = state_return_of_trial(m, b, committed, &t);
+  EXPECT_TRUE(r.converged);
   out.mode = r.mode;
+  // std::max below would pass over a NaN entry (a divided difference 0/0): none may be one.
   for (const auto& row : t.entry)
-    for (double v : row) out.largest = std::max(out.largest, std::abs(v));
+    for (double v : row) {
+      EXPECT_TRUE(std::isfinite(v));
+      out.largest = std::max(out.largest, std::abs(v));
+    }
   const double delta = 1e-7;
   const SymTensor directions[3] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 1}};
   for (const SymTensor& db : directions) {
     ReturnMode plus_mode, minus_mode;
     const SymTensor plus =
         tau_of(m, {b.xx + delta * db.xx, b.yy + delta * db.yy, b.zz, b.xy + delta * db.xy},
-               cohesion, &plus_mode);
+               committed, &plus_mode);
     const SymTensor minus =
         tau_of(m, {b.xx - delta * db.xx, b.yy - delta * db.yy, b.zz, b.xy - delta * db.xy},
-               cohesion, &minus_mode);
+               committed, &minus_mode);
     EXPECT_EQ(plus_mode, r.mode);
     EXPECT_EQ(minus_mode, r.mode);
     const SymTensor d = t.apply(db);
@@ -201,6 +209,10 @@ double plastic_part(const DruckerPrager& m, const SymTensor& b, double cohesion)
       difference = std::max(difference, std::abs(C[3 * a + c] - elastic));
     }
   return difference / largest;
+}
+
+Check check(const Material& m, const SymTensor& b, double cohesion) {
+  return check(m, b, PlasticState{b, cohesion, 0.0});
 }
 
 void expect_matches(const char* label, const Material& m, const SymTensor& b, double cohesion,
@@ -318,6 +330,188 @@ TEST(StressDerivative, DruckerPragerOnTheResidualCohesionFloor) {
       difference = std::max(difference, std::abs(on_floor[k] - softening[k]));
     }
     EXPECT_GT(difference / largest, 1e-3);
+  }
+}
+
+// Modified Cam-Clay (reference §7.3) through the same path: its principal return with the
+// committed p'_c, the block d tau_A / d eps_B of its return map, the spin term and the log
+// strain's derivative. The block soil of tests/support/cam_clay_block.hpp (lambda* = 0.1,
+// kappa* = 0.02, M = 1, G = 3 MPa, p'_ref = 100 kPa), at trial states a margin from the yield
+// surface and from the critical state line (the branch and the side of the CSL are the same at
+// every perturbed b), with rotated principal frames: elastic, plastic on the wet side (the cap,
+// p' > p'_c / 2 at the end of the return: compaction, hardening) and on the dry side (p' <
+// p'_c / 2: dilation, softening), on the p'_c floor, nearly equal and equal in-plane stretches
+// (F = I on an axis: the frame undefined, spectrum_of takes x). The
+// spin term and the return's own part of the block are each at least 1e-3 of the largest entry.
+ModifiedCamClay block_clay(double floor = 1e2) {
+  ModifiedCamClay m;
+  m.lambda_star = 0.1;
+  m.kappa_star = 0.02;
+  m.critical_state_ratio = 1.0;
+  m.shear_modulus = 3e6;
+  m.reference_pressure = 1e5;
+  m.minimum_preconsolidation = floor;
+  return m;
+}
+
+// The trial b^e with trial p' and principal deviatoric Kirchhoff stresses s_A (in-plane pair at
+// `angle` to x, then zz).
+SymTensor clay_trial_b(const ModifiedCamClay& m, double pressure, const Vector3& s, double angle) {
+  const double volumetric = -m.kappa_star * std::log(pressure / m.reference_pressure);
+  const double mean = (s[0] + s[1] + s[2]) / 3.0;
+  Vector3 b{};
+  for (int a = 0; a < 3; ++a)
+    b[a] = std::exp(2.0 * (volumetric / 3.0 + (s[a] - mean) / (2.0 * m.shear_modulus)));
+  const double c = std::cos(angle), sn = std::sin(angle);
+  return {b[0] * c * c + b[1] * sn * sn, b[0] * sn * sn + b[1] * c * c, b[2],
+          (b[0] - b[1]) * c * sn};
+}
+
+Vector3 principal_strain(const SymTensor& b) {
+  const InPlaneSpectrum f = spectrum_of(b);
+  return {0.5 * std::log(f.value1), 0.5 * std::log(f.value2), 0.5 * std::log(b.zz)};
+}
+
+// The block's difference from the elastic block at the trial (a p'_c that keeps it elastic),
+// relative to its largest entry.
+double clay_plastic_part(const ModifiedCamClay& m, const SymTensor& b, double pc) {
+  const Vector3 strain = principal_strain(b);
+  std::array<double, 9> C{}, elastic{};
+  m.return_map_with_tangent(strain, pc, &C);
+  m.return_map_with_tangent(strain, 1e30, &elastic);
+  double largest = 0.0, difference = 0.0;
+  for (int k = 0; k < 9; ++k) {
+    largest = std::max(largest, std::abs(C[k]));
+    difference = std::max(difference, std::abs(C[k] - elastic[k]));
+  }
+  return difference / largest;
+}
+
+struct ClayCase {
+  const char* name;
+  double pressure;  // p'_tr [Pa]
+  Vector3 s;        // trial deviator [Pa]
+  double angle;
+  double pc;      // committed p'_c [Pa]
+  int side;       // 0 elastic, +1 wet (p' > p'_c / 2 after the return), -1 dry
+  bool on_floor;  // the step ends with p'_c on its floor
+};
+
+void expect_clay_matches(const ModifiedCamClay& m, const ClayCase& c) {
+  SCOPED_TRACE(c.name);
+  const SymTensor b = clay_trial_b(m, c.pressure, c.s, c.angle);
+  const CamClayReturn r = m.return_map(principal_strain(b), c.pc);
+  ASSERT_TRUE(r.converged);
+  ASSERT_EQ(r.on_floor, c.on_floor);
+  const ReturnMode mode = c.side == 0 ? ReturnMode::elastic : ReturnMode::classical;
+  if (c.side != 0) {
+    // The side of the critical state line, with a margin of 2% of p'_c.
+    const double p = ModifiedCamClay::mean_pressure(r.tau);
+    EXPECT_GT(c.side * (p - 0.5 * r.preconsolidation), 0.02 * r.preconsolidation);
+    EXPECT_GT(clay_plastic_part(m, b, c.pc), 1e-3);
+    EXPECT_GT(c.side * (r.preconsolidation - c.pc), 0.0);  // hardens wet, softens dry
+  }
+  const Check k = check(m, b, PlasticState{b, 0.0, 0.0, c.pc});
+  std::printf("  %-44s error %.2e of %.3e, spin term %.3f\n", c.name, k.error, k.largest, k.spin);
+  EXPECT_EQ(k.mode, mode);
+  EXPECT_LT(k.error, 1e-6);
+  EXPECT_GT(k.spin, 1e-3);
+}
+
+TEST(StressDerivative, CamClayElasticAndPlastic) {
+  const ModifiedCamClay m = block_clay();
+  const double split = 2.0 * 3e6 * 5e-10;  // eps_1 - eps_2 = 5e-10
+  const ClayCase cases[] = {
+      {"MCC elastic", 1e5, {2e4, -1.5e4, -5e3}, 0.3, 1.5e5, 0, false},
+      {"MCC wet side (cap), p'_c hardens", 1.2e5, {6e4, -4e4, -2e4}, 0.3, 1e5, 1, false},
+      {"MCC wet side, large step", 2.5e5, {1.5e5, -1e5, -5e4}, -0.8, 1e5, 1, false},
+      {"MCC dry side, p'_c softens", 3e4, {8e4, -6e4, -2e4}, 0.3, 1.5e5, -1, false},
+      {"MCC wet side, eps_1 - eps_2 = 5e-10", 1.2e5, {4e4 + split, 4e4, -8e4}, 0.7, 1e5, 1, false},
+      {"MCC wet side, equal in-plane stretches", 1.2e5, {4e4, 4e4, -8e4}, 0.0, 1e5, 1, false},
+      {"MCC dry side, eps_1 - eps_2 = 5e-10",
+       3e4,
+       {-5e4 - split, -5e4, 1e5},
+       0.7,
+       1.5e5,
+       -1,
+       false},
+  };
+  for (const ClayCase& c : cases) expect_clay_matches(m, c);
+}
+
+// The floor of p'_c (minimum_preconsolidation): a dry-side step that would soften p'_c below
+// it is the return with p'_c held there (no hardening term in its Jacobian).
+TEST(StressDerivative, CamClayOnThePreconsolidationFloor) {
+  const ModifiedCamClay m = block_clay(2e4);
+  expect_clay_matches(m, {"MCC on the p'_c floor", 4e3, {9e4, -6e4, -3e4}, 0.3, 2.1e4, -1, true});
+}
+
+// A sheared, non-coaxial step: b^e_n with principal axes at 0.4 rad, dF a simple shear with a
+// stretch whose axes are neither b^e_n's nor x-y, so that b^e_tr = dF b^e_n dF^T has axes of its
+// own. The tangent, chained to dF (db = dl b + b dl^T with dl = d(dF) dF^-1, as the frozen
+// step's tangent does), against central differences of tau(dF) of state_return, on the wet and
+// the dry side.
+TEST(StressDerivative, CamClayShearedNonCoaxialStep) {
+  const ModifiedCamClay m = block_clay();
+  struct Step {
+    const char* name;
+    double pressure;
+    Vector3 s;
+    double pc;
+    int side;
+  };
+  for (const Step& c : {Step{"MCC sheared step, wet side", 1.05e5, {2e4, -1e4, -1e4}, 1e5, 1},
+                        Step{"MCC sheared step, dry side", 3e4, {4e4, -3e4, -1e4}, 1.5e5, -1}}) {
+    SCOPED_TRACE(c.name);
+    const SymTensor be = clay_trial_b(m, c.pressure, c.s, 0.4);
+    const Tensor2 dF{1.0 - 0.004, 0.012, -0.003, 1.0 + 0.002};
+    const PlasticState committed{be, 0.0, 0.0, c.pc};
+    SpatialTangent t;
+    const StateReturn r = state_return(m, dF, committed, &t);
+    ASSERT_TRUE(r.converged);
+    ASSERT_EQ(r.mode, ReturnMode::classical);
+    // Non-coaxial: b^e_tr's axes differ from b^e_n's by more than 1e-3 rad.
+    const double angle_n = 0.5 * std::atan2(2.0 * be.xy, be.xx - be.yy);
+    const double angle_tr = 0.5 * std::atan2(2.0 * r.trial_b.xy, r.trial_b.xx - r.trial_b.yy);
+    EXPECT_GT(std::abs(angle_tr - angle_n), 1e-3);
+    const double p = -(r.tau.xx + r.tau.yy + r.tau.zz) / 3.0;
+    EXPECT_GT(c.side * (p - 0.5 * r.state.preconsolidation), 0.02 * r.state.preconsolidation);
+    const double inverse = 1.0 / dF.det();
+    const Tensor2 dF_inv{dF.yy * inverse, -dF.xy * inverse, -dF.yx * inverse, dF.xx * inverse};
+    const SymTensor& b = r.trial_b;
+    const double delta = 1e-7;
+    double error = 0.0, largest = 0.0;
+    const Tensor2 directions[4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+    for (const Tensor2& d : directions) {
+      const Tensor2 plus{dF.xx + delta * d.xx, dF.xy + delta * d.xy, dF.yx + delta * d.yx,
+                         dF.yy + delta * d.yy};
+      const Tensor2 minus{dF.xx - delta * d.xx, dF.xy - delta * d.xy, dF.yx - delta * d.yx,
+                          dF.yy - delta * d.yy};
+      const StateReturn rp = state_return(m, plus, committed),
+                        rm = state_return(m, minus, committed);
+      ASSERT_TRUE(rp.converged && rm.converged);
+      ASSERT_EQ(rp.mode, ReturnMode::classical);
+      ASSERT_EQ(rm.mode, ReturnMode::classical);
+      // dl = d dF^-1; db = dl b + b dl^T.
+      const double lxx = d.xx * dF_inv.xx + d.xy * dF_inv.yx,
+                   lxy = d.xx * dF_inv.xy + d.xy * dF_inv.yy;
+      const double lyx = d.yx * dF_inv.xx + d.yy * dF_inv.yx,
+                   lyy = d.yx * dF_inv.xy + d.yy * dF_inv.yy;
+      const double lb_xx = lxx * b.xx + lxy * b.xy, lb_xy = lxx * b.xy + lxy * b.yy;
+      const double lb_yx = lyx * b.xx + lyy * b.xy, lb_yy = lyx * b.xy + lyy * b.yy;
+      const SymTensor db{2.0 * lb_xx, 2.0 * lb_yy, 0.0, lb_xy + lb_yx};
+      const SymTensor an = t.apply(db);
+      const double fd[4] = {
+          (rp.tau.xx - rm.tau.xx) / (2 * delta), (rp.tau.yy - rm.tau.yy) / (2 * delta),
+          (rp.tau.zz - rm.tau.zz) / (2 * delta), (rp.tau.xy - rm.tau.xy) / (2 * delta)};
+      const double a[4] = {an.xx, an.yy, an.zz, an.xy};
+      for (int k = 0; k < 4; ++k) {
+        error = std::max(error, std::abs(fd[k] - a[k]));
+        largest = std::max(largest, std::abs(a[k]));
+      }
+    }
+    std::printf("  %-44s error %.2e of %.3e (d tau / d dF)\n", c.name, error / largest, largest);
+    EXPECT_LT(error / largest, 1e-6);
   }
 }
 

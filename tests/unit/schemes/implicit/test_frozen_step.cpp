@@ -28,7 +28,8 @@
 // (the drained footing; the inertia then does not hide the skeleton), saturated and dynamic at
 // dt = 2e-3 s, and the drained quasi-static step of the static gravity solve. The committed
 // return of the converged iterate is in tests/physics/test_implicit_plastic.cpp. Mass damping's
-// terms are checked on the same block.
+// terms are checked on the same block, and Modified Cam-Clay's tangent (elastic, wet and dry
+// side; CamClay*) on it too.
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCore>
@@ -269,23 +270,30 @@ void expect_branch(const FrozenStep& step, const Eigen::VectorXd& x, ReturnMode 
   EXPECT_EQ(off, 0) << where << ": points off the branch";
 }
 
-void expect_tangent_matches(const Branch& branch, bool dry, FrozenMode mode, double damping = 0.0) {
-  SCOPED_TRACE(branch.name);
-  const Model m = plastic_block(branch, dry, damping);
+// The check on a block m whose points are all on branch at the iterate (increment times the
+// test pattern) and at every seventh perturbed one.
+void expect_tangent_matches(const char* name, const Model& m, ReturnMode branch, double increment,
+                            bool dry, FrozenMode mode, double damping) {
   const double dt = mode != FrozenMode::dynamic ? 1.0 : dry ? 0.05 : 2e-3;
   const FrozenStep step{m.state, m.settings, m.boundaries, dt, {0.6, 0.3025}, mode};
   const int per = dofs_per_node(step);
   const double h = m.settings.lme.spacing;
-  const Eigen::VectorXd x = test::frozen_iterate(m.state.nodes, h, per, branch.increment);
-  expect_branch(step, x, branch.mode, "iterate");
+  const Eigen::VectorXd x = test::frozen_iterate(m.state.nodes, h, per, increment);
+  expect_branch(step, x, branch, "iterate");
   const test::TangentCheck check =
       test::check_frozen_tangent(step, x, h, [&](Eigen::Index j, const Eigen::VectorXd& xj) {
-        if (j % 7 == 0) expect_branch(step, xj, branch.mode, "perturbed iterate");
+        if (j % 7 == 0) expect_branch(step, xj, branch, "perturbed iterate");
       });
-  std::printf("  %-34s %-9s%s max |K - K_fd| / max |K| = %.2e (max |K| %.3e)\n", branch.name,
+  std::printf("  %-34s %-9s%s max |K - K_fd| / max |K| = %.2e (max |K| %.3e)\n", name,
               mode == FrozenMode::dynamic ? (dry ? "dry" : "saturated") : "drained",
               damping > 0.0 ? ", damped" : "", check.relative_error, check.largest_entry);
   EXPECT_LT(check.relative_error, 1e-6);
+}
+
+void expect_tangent_matches(const Branch& branch, bool dry, FrozenMode mode, double damping = 0.0) {
+  SCOPED_TRACE(branch.name);
+  expect_tangent_matches(branch.name, plastic_block(branch, dry, damping), branch.mode,
+                         branch.increment, dry, mode, damping);
 }
 
 const Branch kBranches[] = {
@@ -382,6 +390,79 @@ TEST(ImplicitPlasticTangent, MassDampingDryAndSaturated) {
   for (const Branch& b : {kBranches[0], kBranches[1]}) {
     expect_tangent_matches(b, true, FrozenMode::dynamic, 400.0);
     expect_tangent_matches(b, false, FrozenMode::dynamic, 400.0);
+  }
+}
+
+// Modified Cam-Clay (reference §7.3; the block soil of tests/support/cam_clay_block.hpp:
+// lambda* = 0.1, kappa* = 0.02, M = 1, G = 3 MPa, p'_ref = p'_c0 = 100 kPa) on the same
+// block: every point from one committed b^e_n (trial p' and principal deviator, axes at 0.3
+// rad) and p'_c, elastic, on the wet side (compacting, p'_c hardens) and on the dry side
+// (dilating, p'_c softens), each a margin from the yield surface and from the critical state
+// line.
+struct ClayBranch {
+  const char* name;
+  ReturnMode mode;
+  double pressure;          // trial p' of b^e_n [Pa]
+  std::array<double, 3> s;  // trial principal deviator of b^e_n [Pa]
+  double preconsolidation;  // the committed p'_c [Pa]
+};
+
+Model clay_block(const ClayBranch& branch, bool dry) {
+  Scene s = test::saturated_block(0.4, 0.3, 0.1);
+  s.soil.model = SoilSpec::Model::modified_cam_clay;
+  s.soil.lambda_star = 0.1;
+  s.soil.kappa_star = 0.02;
+  s.soil.critical_state_ratio = 1.0;
+  s.soil.shear_modulus = 3e6;
+  s.soil.preconsolidation_pressure = 1e5;
+  s.soil.lame_lambda = 1e5 / 0.02 - 2.0 * 3e6 / 3.0;
+  s.soil.porosity = 0.4;
+  s.water.bulk_modulus = 5e7;
+  s.has_water = !dry;
+  s.gravity = {0.0, -9.81};
+  s.loads.push_back({"top", {2e4, -8e4}, TimeFunction{}});
+  Model m = build_model(s, discretise(s.geometry, s.file));
+  initialise(m);
+  const ModifiedCamClay& clay = std::get<ModifiedCamClay>(m.settings.material);
+  const double volumetric = -clay.kappa_star * std::log(branch.pressure / clay.reference_pressure);
+  std::array<double, 3> b{};
+  for (int a = 0; a < 3; ++a)
+    b[a] = std::exp(2.0 * (volumetric / 3.0 + branch.s[a] / (2.0 * clay.shear_modulus)));
+  const double c = std::cos(0.3), sn = std::sin(0.3);
+  Points& p = m.state.points;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    p.be_xx[i] = b[0] * c * c + b[1] * sn * sn;
+    p.be_yy[i] = b[0] * sn * sn + b[1] * c * c;
+    p.be_xy[i] = (b[0] - b[1]) * c * sn;
+    p.be_zz[i] = b[2];
+    p.preconsolidation[i] = branch.preconsolidation;
+    p.pore_pressure[i] = dry ? 0.0 : 5e4 + 1e4 * p.x[i];
+  }
+  Nodes& n = m.state.nodes;
+  for (std::size_t a = 0; a < n.count; ++a) {
+    n.vx[a] = 0.01 * n.y[a], n.vy[a] = -0.02 * n.x[a];
+    n.ax[a] = 0.3 * n.x[a], n.ay[a] = -0.1;
+    n.wvx[a] = dry ? 0.0 : 1e-3 * n.x[a], n.wvy[a] = dry ? 0.0 : -2e-3 * n.y[a];
+    n.wax[a] = dry ? 0.0 : 0.05, n.way[a] = dry ? 0.0 : -0.02 * n.x[a];
+  }
+  return m;
+}
+
+const ClayBranch kClayBranches[] = {
+    {"MCC elastic", ReturnMode::elastic, 1e5, {2e4, -1.5e4, -5e3}, 1.5e5},
+    {"MCC wet side", ReturnMode::classical, 1.2e5, {6e4, -4e4, -2e4}, 1e5},
+    {"MCC dry side", ReturnMode::classical, 3e4, {8e4, -6e4, -2e4}, 1.5e5},
+};
+
+TEST(ImplicitPlasticTangent, CamClayDrySaturatedAndDrained) {
+  for (const ClayBranch& b : kClayBranches) {
+    SCOPED_TRACE(b.name);
+    expect_tangent_matches(b.name, clay_block(b, true), b.mode, 0.05, true, FrozenMode::dynamic,
+                           0.0);
+    expect_tangent_matches(b.name, clay_block(b, false), b.mode, 0.05, false, FrozenMode::dynamic,
+                           0.0);
+    expect_tangent_matches(b.name, clay_block(b, false), b.mode, 0.05, false, FrozenMode::drained,
+                           0.0);
   }
 }
 
