@@ -7,9 +7,9 @@
 //   TimeLoop::fields (app/time_loop.cpp): the State (state_fields below), the scheme's own
 //   state (explicit: the time step controller; implicit: the critical dt, the step to try
 //   next, the Newton totals and the matrix of the kept factorisation), the energy monitor, the
-//   guards' instability detector, the probes' warm starts, the frame lists, the loop counters, the
-//   geostatic stage's summary and the size of probes.csv. A checkpoint of another format is refused
-//   with its number.
+//   guards (instability detector, smallest porosity), the probes' warm starts, the frame lists, the
+//   loop counters, the geostatic stage's summary and the size of probes.csv. A checkpoint of
+//   another format is refused with its number.
 // A checkpoint is written beside its place and renamed over it, so the last complete one
 // survives a kill at any moment.
 #pragma once
@@ -24,7 +24,7 @@
 
 namespace otm {
 
-inline constexpr std::uint32_t kCheckpointFormat = 4;
+inline constexpr std::uint32_t kCheckpointFormat = 5;
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
 struct CheckpointScene {

@@ -21,8 +21,14 @@ constexpr double kTinyEnergy = 1e-30;
 void Guards::check_step(const Model& m, const Scheme& scheme, const StepReport& step) {
   const State& s = m.state;
   if (!step.finite) unstable(scheme, s, "non-finite accelerations");
-  if (const auto closed = m.settings.dry ? std::nullopt : closed_pores(s.points)) {
-    const std::size_t p = *closed;
+  const auto least = m.settings.dry ? std::nullopt : most_compacted(s.points);
+  if (least) {
+    const double n = s.points.porosity[*least];
+    if (smallest_porosity_.point < 0 || !(n >= smallest_porosity_.porosity))
+      smallest_porosity_ = {n, static_cast<long>(*least), s.time, s.step};
+  }
+  if (least && !(s.points.porosity[*least] > 0.0)) {
+    const std::size_t p = *least;
     unstable(scheme, s,
              format("%s has compacted to the solid's compaction point: porosity n = 1 - (1 - "
                     "n0) / J = %.3g at J = %.6g (n0 = %.3g), and a saturated mixture has no "

@@ -14,6 +14,15 @@ namespace otm {
 
 inline constexpr int kEnergyCheckEvery = 10;
 
+// The smallest porosity any point reached after a step of the run (saturated runs), where and
+// when; point -1 before the first step.
+struct SmallestPorosity {
+  double porosity = 0.0;
+  long point = -1;
+  double time = 0.0;  // [s]
+  long step = 0;
+};
+
 class Guards {
  public:
   explicit Guards(double energy_growth_limit) : energy_growth_limit_(energy_growth_limit) {}
@@ -23,13 +32,22 @@ class Guards {
   // The energy balance's levels of this step (when the energy monitor updated them).
   void check_energy(const EnergyBalance& e, const Scheme& scheme, const State& state) const;
 
-  // The detector's running averages, for checkpoints.
-  void save(ArchiveWriter& ar) const { ar.part(detector_); }
-  void load(ArchiveReader& ar) { ar.part(detector_); }
+  const SmallestPorosity& smallest_porosity() const { return smallest_porosity_; }
+
+  // The detector's running averages and the smallest porosity, for checkpoints.
+  template <class Archive, class Self>
+  static void fields(Archive& ar, Self& self) {
+    ar.part(self.detector_);
+    ar(self.smallest_porosity_.porosity, self.smallest_porosity_.point,
+       self.smallest_porosity_.time, self.smallest_porosity_.step);
+  }
+  void save(ArchiveWriter& ar) const { fields(ar, *this); }
+  void load(ArchiveReader& ar) { fields(ar, *this); }
 
  private:
   double energy_growth_limit_;
   InstabilityDetector detector_;
+  SmallestPorosity smallest_porosity_;
 };
 
 }  // namespace otm

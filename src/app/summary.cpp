@@ -60,6 +60,12 @@ void write_summary(const std::string& dir, const RunRecord& r) {
     // Newmark's own loss (docs/implicit.md), one of the dissipations in the residual.
     summary["energy"]["numerical_dissipation"] = e.numerical_dissipation;
   }
+  // The pores' guard's record (saturated runs, after each step): null if none.
+  if (const SmallestPorosity& n = r.smallest_porosity; n.point >= 0)
+    summary["smallest_porosity"] = {
+        {"porosity", n.porosity}, {"point", n.point}, {"time", n.time}, {"step", n.step}};
+  else
+    summary["smallest_porosity"] = nullptr;
   if (const auto& g = r.geostatic) {
     const bool is_static = g->method == GeostaticSpec::Settling::static_;
     nlohmann::ordered_json& state = summary["initial_state"];

@@ -8,6 +8,7 @@
 
 #include "app/energy.hpp"
 #include "app/geostatic.hpp"
+#include "app/guards.hpp"
 #include "app/probes.hpp"
 #include "app/run.hpp"
 #include "schemes/scheme.hpp"
@@ -32,6 +33,7 @@ struct RunRecord {
   const Probes& probes;
   const RunCounters& counters;
   double wall_seconds;
+  const SmallestPorosity& smallest_porosity;
 };
 
 // Writes <dir>/summary.json atomically (a killed run leaves the previous one or none).

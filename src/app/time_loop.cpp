@@ -201,8 +201,9 @@ RunResult TimeLoop::finish() {
   if (probe_table_) probe_table_->flush();
   result_.steps = s.step;
   result_.time = s.time;
-  write_summary(dir_, {result_, scene_, m_, *scheme_, energy_.balance(), geostatic_, probes_,
-                       counters_, wall_before_ + omp_get_wtime() - wall_start_});
+  write_summary(dir_,
+                {result_, scene_, m_, *scheme_, energy_.balance(), geostatic_, probes_, counters_,
+                 wall_before_ + omp_get_wtime() - wall_start_, guards_.smallest_porosity()});
   return result_;
 }
 

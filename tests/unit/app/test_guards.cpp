@@ -125,3 +125,29 @@ TEST(Guards, KineticEnergyBeyondTheGrowthLimitOfTheEnergyPutIn) {
   EXPECT_EQ(unstable_of([&] { guards.check_energy(e, scheme, m.state); }),
             "stub at step 12: non-finite energy");
 }
+
+// The smallest porosity after any step, where and when (summary.json smallest_porosity); a dry
+// run has none.
+TEST(Guards, RecordTheSmallestPorosityOfTheRun) {
+  Guards guards(10.0);
+  const MessageScheme scheme;
+  Model m = four_points(false);
+  EXPECT_EQ(guards.smallest_porosity().point, -1);
+  m.state.points.porosity[1] = 0.25;
+  m.state.time = 0.5;
+  guards.check_step(m, scheme, StepReport{});
+  m.state.points.porosity[1] = 0.28;  // opens again
+  m.state.points.porosity[3] = 0.27;
+  m.state.time = 0.6;
+  m.state.step = 13;
+  guards.check_step(m, scheme, StepReport{});
+  const SmallestPorosity& n = guards.smallest_porosity();
+  EXPECT_EQ(n.porosity, 0.25);
+  EXPECT_EQ(n.point, 1);
+  EXPECT_EQ(n.time, 0.5);
+  EXPECT_EQ(n.step, 12);
+  Guards dry_guards(10.0);
+  Model dry = four_points(true);
+  dry_guards.check_step(dry, scheme, StepReport{});
+  EXPECT_EQ(dry_guards.smallest_porosity().point, -1);
+}

@@ -81,7 +81,9 @@ TEST(Summary, KeysAndTheAliasesOfTheReconnectFallbackCounters) {
   otm::RunResult result;
   result.status = "completed";
   const std::string dir = otm::test::scratch_directory().string();
-  otm::write_summary(dir, {result, scene, m, scheme, energy, stage, probes, counters, 3.5});
+  const otm::SmallestPorosity smallest{0.21, 7, 0.1, 40};
+  otm::write_summary(dir,
+                     {result, scene, m, scheme, energy, stage, probes, counters, 3.5, smallest});
   const json s = read_json(dir + "/summary.json");
   for (const char* key : {"status",
                           "message",
@@ -108,6 +110,7 @@ TEST(Summary, KeysAndTheAliasesOfTheReconnectFallbackCounters) {
                           "lme_extended_point_steps",
                           "lme_first_extended_step",
                           "energy",
+                          "smallest_porosity",
                           "initial_state",
                           "probes"})
     EXPECT_TRUE(s.contains(key)) << key;
@@ -138,6 +141,8 @@ TEST(Summary, KeysAndTheAliasesOfTheReconnectFallbackCounters) {
   EXPECT_EQ(e["balance_error"], 0.5 / 8.0);
   EXPECT_EQ(e["balance_error_level"], 0.5 / 6.0);
   EXPECT_FALSE(e.contains("numerical_dissipation"));  // the explicit scheme has none
+  EXPECT_EQ(s["smallest_porosity"],
+            json({{"porosity", 0.21}, {"point", 7}, {"time", 0.1}, {"step", 40}}));
   EXPECT_EQ(s["initial_state"]["method"], "damped");
   EXPECT_EQ(s["initial_state"]["K0"], 0.6);
   EXPECT_EQ(s["initial_state"]["settling_steps"], 300);
