@@ -70,6 +70,8 @@ double geostatic_K0(const Scene& scene) {
   if (scene.geostatic && scene.geostatic->K0) return *scene.geostatic->K0;
   if (scene.soil.model == SoilSpec::Model::drucker_prager)
     return 1.0 - std::sin(scene.soil.friction_angle);
+  if (scene.soil.model == SoilSpec::Model::modified_cam_clay)
+    return ModifiedCamClay::default_K0(scene.soil.critical_state_ratio);
   const double lambda = scene.soil.lame_lambda, G = scene.soil.shear_modulus;
   const double nu = lambda / (2.0 * (lambda + G));
   return nu / (1.0 - nu);
@@ -119,6 +121,9 @@ void apply_k0_state(Model& m, const Scene& scene, const TopSurface& surface) {
   set_hydrostatic_pore_pressure(m, spec.water_table);
   const double K0 = geostatic_K0(scene), g = gravity_magnitude(scene);
   const double rho_w = m.settings.water_density;
+  const SoilSpec& soil = scene.soil;
+  const bool clay = soil.model == SoilSpec::Model::modified_cam_clay;
+  const double pressure_floor = kCamClayPressureFloor * soil.reference_pressure;
   Points& p = m.state.points;
   for (std::size_t i = 0; i < p.count; ++i) {
     const double rho = mixture_density(p.porosity[i], rho_w, m.settings.solid_density);
@@ -126,7 +131,21 @@ void apply_k0_state(Model& m, const Scene& scene, const TopSurface& surface) {
     // The part of the column below the water table is buoyant.
     const double submerged = std::max(0.0, std::min(top, spec.water_table) - y);
     const double vertical = rho * g * (top - y) - rho_w * g * submerged;
-    const SymTensor tau{-K0 * vertical, -vertical, -K0 * vertical, 0.0};  // J = 1
+    SymTensor tau{-K0 * vertical, -vertical, -K0 * vertical, 0.0};  // J = 1
+    if (clay) {
+      // Cam-Clay's elastic law needs p' > 0: at and near the surface the mean stress is raised
+      // to the floor by an isotropic compression, q kept.
+      const double pressure = (1.0 + 2.0 * K0) * vertical / 3.0;
+      const double raise = std::max(0.0, pressure_floor - pressure);
+      tau.xx -= raise;
+      tau.yy -= raise;
+      tau.zz -= raise;
+      if (soil.overconsolidation_ratio)
+        p.preconsolidation[i] =
+            *soil.overconsolidation_ratio *
+            ModifiedCamClay::ellipse_through(pressure + raise, std::abs(1.0 - K0) * vertical,
+                                             soil.critical_state_ratio);
+    }
     const SymTensor b = elastic_b_for_stress(m.settings.material, tau);
     p.be_xx[i] = b.xx;
     p.be_yy[i] = b.yy;

@@ -31,8 +31,14 @@ struct GeostaticSummary {
   double equilibrium_residual = 0.0;
 };
 
-// K0 of the scene: given, else 1 - sin(phi) for Drucker-Prager and nu / (1 - nu) otherwise.
+// K0 of the scene: given, else 1 - sin(phi) for Drucker-Prager, 1 - sin(phi_cs) with
+// sin(phi_cs) = 3 M / (6 + M) for Modified Cam-Clay, and nu / (1 - nu) otherwise.
 double geostatic_K0(const Scene& scene);
+
+// Modified Cam-Clay's floor of the geostatic p' as a fraction of soil.reference_pressure (its
+// elastic law has no stress-free state): a point whose K0 stress has a smaller p' (at or next
+// to the surface) gets the floor by an isotropic compression added to it.
+inline constexpr double kCamClayPressureFloor = 1e-3;
 
 // Hydrostatic p0 = rho_w g (y_wt - y) below the water table (0 above) at the current point
 // positions; sets pore_pressure and pore_pressure0.
@@ -50,7 +56,9 @@ struct TopSurface {
 TopSurface top_surface(const Discretisation& mesh);
 
 // Sets p0, the K0 stress (sigma'_v from the overburden, sigma'_h = sigma'_zz = K0 sigma'_v) and
-// the elastic state b^e consistent with it at every point.
+// the elastic state b^e consistent with it at every point. Modified Cam-Clay: p' raised to the
+// floor where below it, and with soil.overconsolidation_ratio each point's p'_c =
+// OCR (p' + q^2 / (M^2 p')) of that stress.
 void apply_k0_state(Model& m, const Scene& scene, const TopSurface& surface);
 
 // Drained settling: w held, p held at p0, loads, base shaking and prescribed velocities off,

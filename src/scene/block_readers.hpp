@@ -60,9 +60,13 @@ GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s,
 // soil model. Whether the stress lies inside the yield surface is checked where the material is
 // built (step/model.cpp).
 // soil.model "modified_cam_clay" needs initial.effective_stress (at stress_loc), with a
-// compressive mean stress inside the yield surface of p'_c0; sets soil.lame_lambda to the
-// initial tangent's, p'_0 / kappa* - 2 G / 3.
-void check_cam_clay_start(Scene& s, const Loc& stress_loc);
+// compressive mean stress inside the yield surface of p'_c0, or the geostatic stage (read
+// before) on a body whose outline is known, whose K0 stress at the base a uniform p'_c0 must
+// hold inside the yield surface. Sets soil.lame_lambda to the initial tangent's,
+// p'_0 / kappa* - 2 G / 3 (p'_0 the uniform start's or that at the base), and with an OCR
+// soil.reference_pressure (and a uniform start's p'_c0).
+void check_cam_clay_start(Scene& s, const Body& body, const Loc& stress_loc, const Loc& soil_loc,
+                          const Loc& state_loc);
 std::array<double, 3> parse_initial_effective_stress(const json& j, const Loc& loc,
                                                      SoilSpec::Model model);
 

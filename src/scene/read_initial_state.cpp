@@ -1,8 +1,10 @@
 // The initial_state block (the geostatic stage and its settling) and the initial effective
 // stress of the initial block.
+#include <algorithm>
 #include <cmath>
 
 #include "physics/materials/modified_cam_clay.hpp"
+#include "physics/mixture.hpp"
 #include "scene/block_readers.hpp"
 
 namespace otm::scene_reader {
@@ -31,13 +33,60 @@ std::array<double, 3> parse_initial_effective_stress(const json& j, const Loc& l
   return {to_number(j[0], loc / 0), to_number(j[1], loc / 1), to_number(j[2], loc / 2)};
 }
 
-void check_cam_clay_start(Scene& s, const Loc& stress_loc) {
-  const SoilSpec& soil = s.soil;
+namespace {
+
+// Modified Cam-Clay with the geostatic stage: the K0 stress at the body's base (the largest, as
+// sigma'_v grows with depth and the ratio q / p' is the same at every point) sets p'_ref and
+// the check's moduli; a uniform p'_c0 must hold it inside the yield surface.
+void check_cam_clay_geostatic(Scene& s, const Body& body, const Loc& soil_loc,
+                              const Loc& state_loc) {
+  SoilSpec& soil = s.soil;
+  if (!body.known)
+    (state_loc / "type")
+        .fail(
+            "\"geostatic\" with soil.model \"modified_cam_clay\" needs the body's outline "
+            "(the K0 stress at its base sets p'_ref); geometry.type \"mesh_file\" does not give "
+            "it; allowed geometry.type \"rectangle\", \"polygon\" or \"embankment\"");
+  double bottom = body.outline[0][1], top = bottom;
+  for (const Point& v : body.outline) {
+    bottom = std::min(bottom, v[1]);
+    top = std::max(top, v[1]);
+  }
+  const double g = -s.gravity[1], rho_w = s.water.density;
+  const double rho = mixture_density(soil.porosity, rho_w, soil.solid_density);
+  const double submerged = std::max(0.0, std::min(top, s.geostatic->water_table) - bottom);
+  const double vertical = rho * g * (top - bottom) - rho_w * g * submerged;
+  const double K0 =
+      s.geostatic->K0 ? *s.geostatic->K0 : ModifiedCamClay::default_K0(soil.critical_state_ratio);
+  const double pressure = (1.0 + 2.0 * K0) * vertical / 3.0;
+  const double q = std::abs(1.0 - K0) * vertical;
+  const double ellipse = ModifiedCamClay::ellipse_through(pressure, q, soil.critical_state_ratio);
+  if (soil.overconsolidation_ratio) {
+    soil.reference_pressure = *soil.overconsolidation_ratio * ellipse;
+  } else if (ellipse > soil.preconsolidation_pressure * (1.0 + 1e-12)) {
+    (soil_loc / "preconsolidation_pressure")
+        .fail(fmt(soil.preconsolidation_pressure) +
+              " Pa is below the p'_c of the ellipse through the geostatic K0 stress at the "
+              "body's base (y = " +
+              fmt(bottom) + " m: sigma'_v = " + fmt(vertical) + " Pa, p' = " + fmt(pressure) +
+              " Pa, q = " + fmt(q) + " Pa, K0 = " + fmt(K0) +
+              "); allowed preconsolidation_pressure >= " + fmt(ellipse) +
+              " Pa, or overconsolidation_ratio >= 1");
+  }
+  s.soil.lame_lambda = pressure / soil.kappa_star - 2.0 * soil.shear_modulus / 3.0;
+}
+
+}  // namespace
+
+void check_cam_clay_start(Scene& s, const Body& body, const Loc& stress_loc, const Loc& soil_loc,
+                          const Loc& state_loc) {
+  if (s.geostatic) return check_cam_clay_geostatic(s, body, soil_loc, state_loc);
+  SoilSpec& soil = s.soil;
   if (!s.initial_effective_stress)
     stress_loc.fail(
         "missing required key for soil.model \"modified_cam_clay\" (its elastic law p' = p'_ref "
         "exp(-eps_v^e / kappa*) has no stress-free state); allowed [sxx, syy, szz] (Pa) with a "
-        "compressive mean stress inside the yield surface");
+        "compressive mean stress inside the yield surface, or initial_state type \"geostatic\"");
   const std::array<double, 3>& t = *s.initial_effective_stress;
   const std::string given = "[" + fmt(t[0]) + ", " + fmt(t[1]) + ", " + fmt(t[2]) + "]";
   const double pressure = ModifiedCamClay::mean_pressure(t);
@@ -46,6 +95,12 @@ void check_cam_clay_start(Scene& s, const Loc& stress_loc) {
                     " Pa; allowed a compressive mean stress, p' = -(sxx + syy + szz) / 3 > 0");
   const double q = ModifiedCamClay::deviatoric_stress(t), q2 = q * q;
   const double M = soil.critical_state_ratio;
+  if (soil.overconsolidation_ratio) {
+    // p'_c0 = OCR times the p'_c of the ellipse through the uniform start.
+    soil.preconsolidation_pressure =
+        *soil.overconsolidation_ratio * ModifiedCamClay::ellipse_through(pressure, q, M);
+    soil.reference_pressure = soil.preconsolidation_pressure;
+  }
   const double pc = soil.preconsolidation_pressure;
   const double yield = q2 / (M * M) + pressure * (pressure - pc);
   if (yield > 1e-12 * pc * pc)
@@ -66,16 +121,12 @@ GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s,
   peek_enum(j, loc, "type", kTypes);
   Obj o(j, loc, {"type", "water_table", "K0", "settling"}, "for type \"geostatic\"");
   const json& type = o.get("type");
-  if (s.soil.model == SoilSpec::Model::modified_cam_clay)
-    o.at("type").fail(type,
-                      "with soil.model \"modified_cam_clay\" is not yet supported (a later stage "
-                      "of issue 26 adds it, with p'_c0 from each point's geostatic stress); "
-                      "allowed initial.effective_stress for a uniform start");
   if (!is_state_based(s.soil.model))
     o.at("type").fail(type,
                       "needs a state-based soil model (the stress is kept when the displacements "
                       "are reset); soil.model \"neo_hookean_compaction\" and \"hencky_cauchy\" "
-                      "are total models; allowed soil.model \"hencky\" or \"drucker_prager\"");
+                      "are total models; allowed soil.model \"hencky\", \"drucker_prager\" or "
+                      "\"modified_cam_clay\"");
   if (!s.has_water)
     o.at("type").fail(type,
                       "needs a \"water\" block (the stage sets hydrostatic pore pressures); "
@@ -100,6 +151,11 @@ GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s,
   const auto method_value = sj.find("method");
   if (method_value != sj.end() && !method_value->is_null())
     g.method = to_enum(*method_value, sloc / "method", kMethods);
+  if (g.method == M::static_ && s.soil.model == SoilSpec::Model::modified_cam_clay)
+    (sloc / "method")
+        .fail(
+            "\"static\" with soil.model \"modified_cam_clay\" is not yet supported (the "
+            "implicit scheme has no Cam-Clay tangent yet); allowed \"damped\"");
   if (g.method == M::static_) {
     Obj settling(sj, sloc, {"method", "load_steps"}, "for method \"static\"");
     settling.get("method");

@@ -100,19 +100,47 @@ void parse_elastic_constants(Obj& o, SoilSpec& s) {
   s.shear_modulus = mu;
 }
 
-// Modified Cam-Clay (reference §7.3): lambda*, kappa*, M, the constant G and p'_c0. Its bulk
-// modulus p' / kappa* follows the stress; lame_lambda is set from the initial stress
+// Modified Cam-Clay (reference §7.3): lambda*, kappa*, M, the constant G, and the initial
+// p'_c: uniform (preconsolidation_pressure, p'_c0) or from each point's initial stress
+// (overconsolidation_ratio, OCR); exactly one of the two. Its bulk modulus p' / kappa* follows
+// the stress; lame_lambda and, with an OCR, p'_c0 and p'_ref are set from the initial stress
 // (check_cam_clay_start).
 void parse_cam_clay_constants(Obj& o, SoilSpec& s) {
-  s.lambda_star = o.positive("lambda_star");
+  s.lambda_star = o.number("lambda_star");
+  check_open(s.lambda_star, o.at("lambda_star"), 0.0, 1.0);
   s.kappa_star = o.number("kappa_star");
   if (!(s.kappa_star > 0.0 && s.kappa_star < s.lambda_star))
     o.at("kappa_star")
         .fail(fmt(s.kappa_star) +
               " is out of range; allowed 0 < kappa_star < lambda_star = " + fmt(s.lambda_star));
-  s.critical_state_ratio = o.positive("critical_state_ratio");
+  // M < 3: M = 6 sin(phi) / (3 - sin(phi)) in triaxial compression reaches 3 only at 90 deg.
+  s.critical_state_ratio = o.number("critical_state_ratio");
+  check_open(s.critical_state_ratio, o.at("critical_state_ratio"), 0.0, 3.0);
   s.shear_modulus = o.positive("shear_modulus");
-  s.preconsolidation_pressure = o.positive("preconsolidation_pressure");
+  const bool uniform = o.find("preconsolidation_pressure") != nullptr;
+  const bool ratio = o.find("overconsolidation_ratio") != nullptr;
+  if (uniform && ratio)
+    o.at("overconsolidation_ratio")
+        .fail(
+            "conflicts with the key soil.preconsolidation_pressure; allowed exactly one of "
+            "preconsolidation_pressure (p'_c0 > 0, Pa) and overconsolidation_ratio (>= 1)");
+  if (!uniform && !ratio)
+    o.at("preconsolidation_pressure")
+        .fail(
+            "missing required key for model \"modified_cam_clay\"; allowed "
+            "preconsolidation_pressure (p'_c0 > 0, Pa) or overconsolidation_ratio (>= 1)");
+  if (uniform) {
+    s.preconsolidation_pressure = o.positive("preconsolidation_pressure");
+    s.reference_pressure = s.preconsolidation_pressure;
+  } else {
+    const double ocr = o.number("overconsolidation_ratio");
+    if (!(ocr >= 1.0 && std::isfinite(ocr)))
+      o.at("overconsolidation_ratio")
+          .fail(fmt(ocr) +
+                " is out of range; allowed 1 <= overconsolidation_ratio (p'_c over the p'_c "
+                "of the ellipse through the initial stress; 1: normally consolidated)");
+    s.overconsolidation_ratio = ocr;
+  }
 }
 
 // An angle given in degrees, returned in radians.
@@ -133,7 +161,7 @@ SoilSpec parse_soil(const json& j, const Loc& loc) {
   std::vector<std::string> keys = {"model"};
   if (model == M::modified_cam_clay) {
     for (const char* key : {"lambda_star", "kappa_star", "critical_state_ratio", "shear_modulus",
-                            "preconsolidation_pressure"})
+                            "preconsolidation_pressure", "overconsolidation_ratio"})
       keys.emplace_back(key);
   } else {
     for (const char* key :

@@ -140,7 +140,8 @@ Scene build_scene(const json& root, const std::string& file) {
   if (const json* v = o.find("initial_state"))
     s.geostatic = parse_initial_state(*v, o.at("initial_state"), s, o.find("initial") != nullptr);
   if (s.soil.model == SoilSpec::Model::modified_cam_clay)
-    check_cam_clay_start(s, o.at("initial") / "effective_stress");
+    check_cam_clay_start(s, body, o.at("initial") / "effective_stress", o.at("soil"),
+                         o.at("initial_state"));
   if (const json* v = o.find("boundaries"))
     s.boundaries = parse_boundaries(*v, o.at("boundaries"), body, s.has_water);
   if (const json* v = o.find("tied")) s.tied = parse_tied(*v, o.at("tied"), body);

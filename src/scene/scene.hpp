@@ -82,7 +82,15 @@ struct SoilSpec {
   // Modified Cam-Clay only (reference §7.3); shear_modulus is its constant G.
   double lambda_star = 0.0, kappa_star = 0.0;  // slopes of the NCL and a swelling line
   double critical_state_ratio = 0.0;           // M
-  double preconsolidation_pressure = 0.0;      // p'_c0 [Pa]
+  // The initial p'_c: uniform p'_c0 (soil.preconsolidation_pressure, or OCR times the p'_c of
+  // the ellipse through a uniform initial.effective_stress), or with an OCR and the geostatic
+  // stage each point's own, OCR (p' + q^2 / (M^2 p')) of its K0 stress (app/geostatic.cpp);
+  // preconsolidation_pressure is then 0.
+  double preconsolidation_pressure = 0.0;         // p'_c0 [Pa]
+  std::optional<double> overconsolidation_ratio;  // OCR >= 1
+  // p'_ref of the elastic law and the scale of its floors (step/model.cpp): p'_c0 if uniform,
+  // else the largest initial p'_c of the body, that of the K0 stress at its base.
+  double reference_pressure = 0.0;  // [Pa]
 };
 
 struct WaterSpec {

@@ -48,8 +48,9 @@ std::vector<std::array<int, 2>> tie_by_elevation(const Scene& scene, const Discr
   return pairs;
 }
 
-// Modified Cam-Clay's floor of p'_c as a fraction of p'_c0: a point that dilates on the dry
-// side softens towards it and then flows on its smallest ellipse (modified_cam_clay.hpp).
+// Modified Cam-Clay's floor of p'_c as a fraction of soil.reference_pressure (p'_c0, or the
+// largest initial p'_c of a geostatic body): a point that dilates on the dry side softens
+// towards it and then flows on its smallest ellipse (modified_cam_clay.hpp).
 constexpr double kMinimumPreconsolidationFraction = 1e-4;
 
 Material make_material(const SoilSpec& soil) {
@@ -80,9 +81,8 @@ Material make_material(const SoilSpec& soil) {
       clay.shear_modulus = soil.shear_modulus;
       // p'_ref only sets the origin of eps^e: b^e comes from the initial stress through the
       // same law, and neither the stress nor the stored energy kappa* p' depends on it.
-      clay.reference_pressure = soil.preconsolidation_pressure;
-      clay.minimum_preconsolidation =
-          kMinimumPreconsolidationFraction * soil.preconsolidation_pressure;
+      clay.reference_pressure = soil.reference_pressure;
+      clay.minimum_preconsolidation = kMinimumPreconsolidationFraction * soil.reference_pressure;
       return clay;
     }
   }
@@ -175,6 +175,7 @@ Model build_model(const Scene& scene, const Discretisation& mesh) {
   m.settings.water_density = water_density;
   if (const auto* dp = std::get_if<DruckerPrager>(&m.settings.material))
     p.cohesion.assign(np, dp->c0);
+  // With an OCR and the geostatic stage, p'_c is set point by point there (0 until then).
   if (scene.soil.model == SoilSpec::Model::modified_cam_clay)
     p.preconsolidation.assign(np, scene.soil.preconsolidation_pressure);
   if (scene.initial_effective_stress)

@@ -11,8 +11,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 
+#include "core/lme_metric.hpp"
 #include "physics/mixture.hpp"
 #include "support/physics_util.hpp"
 
@@ -454,4 +456,160 @@ TEST(Geostatic, StaticGravitySolveStopsWithExit3WhenALoadStepCannotConverge) {
   EXPECT_NE(r.message.find("the load increment is at its floor, 1/256 of a load step "
                            "(initial_state.settling.load_steps = 2)"),
             std::string::npos);
+}
+
+namespace {
+
+// A 2 m x 10 m column of lightly overconsolidated Modified Cam-Clay (the clay of
+// input/embankment_mcc.json: lambda* = 0.035, kappa* = 0.0035, M = 1.2, G = 18 MPa, OCR = 1.3),
+// walls on rollers, fixed impervious base, water table at y = 6 m; K0 and p'_c from the
+// defaults: K0 = 1 - sin(phi_cs) = 0.5 with sin(phi_cs) = 3 M / (6 + M).
+json cam_clay_column(double ocr) {
+  json j = geostatic_scene({{"type", "rectangle"}, {"width", 2}, {"height", 10}, {"spacing", 0.5}},
+                           {{"left", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
+                            {"right", {{"u_x", "fixed"}, {"w_x", "fixed"}}},
+                            {"bottom", {{"u_x", "fixed"}, {"u_y", "fixed"}, {"w_y", "fixed"}}}},
+                           6.0);
+  j["soil"] = {{"model", "modified_cam_clay"}, {"lambda_star", 0.035},
+               {"kappa_star", 0.0035},         {"critical_state_ratio", 1.2},
+               {"shear_modulus", 18e6},        {"overconsolidation_ratio", ocr},
+               {"solid_density", 2647},        {"porosity", 0.322}};
+  j["initial_state"]["settling"]["velocity_tolerance"] = 1e-4;
+  return j;
+}
+
+constexpr double kClayK0 = 0.5, kClayM = 1.2, kClayTable = 6.0, kClayTop = 10.0;
+const double kClayDensity = mixture_density(0.322, kRhoW, 2647);
+
+// sigma'_v of the K0 state at elevation y [Pa, compression positive].
+double clay_overburden(double y) {
+  return kClayDensity * kG * (kClayTop - y) - kRhoW * kG * std::max(0.0, kClayTable - y);
+}
+
+// OCR (p' + q^2 / (M^2 p')) of the K0 stress at elevation y.
+double clay_preconsolidation(double y, double ocr) {
+  const double vertical = clay_overburden(y);
+  const double pressure = (1.0 + 2.0 * kClayK0) * vertical / 3.0, q = (1.0 - kClayK0) * vertical;
+  return ocr * (pressure + q * q / (kClayM * kClayM * pressure));
+}
+
+struct ClayCheck {
+  double worst_vertical = 0.0;    // max |sigma'_v / overburden - 1| of the bands
+  double worst_horizontal = 0.0;  // max |sigma'_xx / (K0 overburden) - 1| of the bands
+  double worst_zz = 0.0;          // the same for sigma'_zz
+  int bands = 0;
+};
+
+// sigma' against the K0 state of the overburden, read as volume averages over the horizontal
+// bands of height h (single points carry the checkerboard of point integration) whose centre
+// is at least `depth` below the top.
+ClayCheck check_clay_stress(const Model& m, double spacing, double depth) {
+  ClayCheck c;
+  const Points& p = m.state.points;
+  const int band_count = static_cast<int>(std::ceil(kClayTop / spacing)) + 1;
+  std::vector<double> syy(band_count, 0.0), sxx(band_count, 0.0), szz(band_count, 0.0),
+      reference(band_count, 0.0);
+  for (std::size_t i = 0; i < p.count; ++i) {
+    const int band = static_cast<int>(std::floor(p.y[i] / spacing + 0.5));
+    syy[band] += p.volume[i] * -p.syy[i];
+    sxx[band] += p.volume[i] * -p.sxx[i];
+    szz[band] += p.volume[i] * -p.szz[i];
+    reference[band] += p.volume[i] * clay_overburden(p.y[i]);
+  }
+  for (int b = 0; b < band_count; ++b) {
+    if (reference[b] == 0.0 || kClayTop - b * spacing < depth) continue;
+    c.worst_vertical = std::max(c.worst_vertical, std::abs(syy[b] / reference[b] - 1.0));
+    c.worst_horizontal =
+        std::max(c.worst_horizontal, std::abs(sxx[b] / (kClayK0 * reference[b]) - 1.0));
+    c.worst_zz = std::max(c.worst_zz, std::abs(szz[b] / (kClayK0 * reference[b]) - 1.0));
+    ++c.bands;
+  }
+  return c;
+}
+
+}  // namespace
+
+// The geostatic stage with Modified Cam-Clay (docs/decisions/0020): after the settling and the
+// reset, sigma'_v = the buoyant / total overburden, sigma'_h = sigma'_zz = K0 sigma'_v within 1%
+// in the bands 2.5 m and more below the top; every point that stayed elastic in the settling has
+// p'_c = OCR (p' + q^2 / (M^2 p')) of the K0 stress at its place in the mesh (to round-off), and
+// the points that yielded are in the top 1.5 m (the checkerboard shear stresses of point
+// integration there against a strength p'_c of a few kPa); the elastic metric's reference is the
+// settled b^e. Then 0.3 s of the dynamic stage keep it at rest.
+TEST(Geostatic, CamClayColumnHasK0StressesTheOcrOfItsStressAndStaysAtRest) {
+  const double ocr = 1.3;
+  json j = cam_clay_column(ocr);
+  j["time"]["end"] = 0.3;
+  const Scene scene = test::scene_from(j, "clay_column");
+  const Discretisation mesh = discretise(scene.geometry, scene.file);
+  const std::string dir = test::temp_dir("clay_column");
+  ClayCheck start, end, near_top;
+  std::vector<double> preconsolidation;
+  double largest_speed = 0.0, largest_excess = 0.0, metric_error = 0.0, elastic_pc_error = 0.0;
+  double largest_change = 0.0, lowest_yielded = kClayTop, yielded_metric_error = 0.0;
+  int yielded = 0;
+  bool first = true;
+  const RunResult r = test::run_quiet(scene, dir, [&](const Model& m) {
+    const Points& p = m.state.points;
+    if (first) {
+      start = check_clay_stress(m, 0.5, 2.5);
+      near_top = check_clay_stress(m, 0.5, 0.75);
+      preconsolidation = p.preconsolidation;
+      for (std::size_t i = 0; i < p.count; ++i) {
+        // The elastic metric's reference is the settled b^e: sqrt(b^e).
+        const Metric root = square_root(p.be_xx[i], p.be_xy[i], p.be_yy[i]);
+        const double stretch_error = std::max({std::abs(p.reference_stretch_xx[i] - root.xx),
+                                               std::abs(p.reference_stretch_yy[i] - root.yy),
+                                               std::abs(p.reference_stretch_xy[i] - root.xy)});
+        // A yielded point's b^e moves a little in the first stress update (f = I) of the
+        // dynamic stage, after the reset: its stress is on the yield surface to round-off.
+        (p.plastic_strain[i] > 0.0 ? yielded_metric_error : metric_error) = std::max(
+            p.plastic_strain[i] > 0.0 ? yielded_metric_error : metric_error, stretch_error);
+        if (p.plastic_strain[i] > 0.0) {
+          ++yielded;
+          lowest_yielded = std::min(lowest_yielded, mesh.point_y[i]);
+          continue;
+        }
+        const double expected = clay_preconsolidation(mesh.point_y[i], ocr);
+        elastic_pc_error =
+            std::max(elastic_pc_error, std::abs(p.preconsolidation[i] / expected - 1.0));
+      }
+    }
+    first = false;
+    largest_speed = std::max(largest_speed, max_speed(m));
+    for (std::size_t i = 0; i < p.count; ++i) {
+      largest_excess = std::max(largest_excess, std::abs(p.pore_pressure[i] - p.pore_pressure0[i]));
+      largest_change =
+          std::max(largest_change, std::abs(p.preconsolidation[i] / preconsolidation[i] - 1.0));
+    }
+    end = check_clay_stress(m, 0.5, 2.5);
+  });
+  ASSERT_EQ(r.status, "completed") << r.message;
+  const json s = test::read_json(dir + "/summary.json")["initial_state"];
+  std::printf(
+      "clay column: settled in %d steps, %.3f s, max |v| %.2e m/s; %d bands from 2.5 m deep: "
+      "sigma'_v %.2e, sigma'_xx %.2e, sigma'_zz %.2e (from 0.75 m: %.2e, %.2e); p'_c of the "
+      "elastic points %.2e, %d yielded, the lowest at y = %.3f m; metric %.1e (yielded points "
+      "%.1e); after 0.3 s: max "
+      "|v| %.2e m/s, max |p - p0| %.3g Pa, sigma'_v %.2e, largest p'_c change %.2e\n",
+      s["settling_steps"].get<int>(), s["settling_time"].get<double>(),
+      s["max_velocity"].get<double>(), start.bands, start.worst_vertical, start.worst_horizontal,
+      start.worst_zz, near_top.worst_vertical, near_top.worst_horizontal, elastic_pc_error, yielded,
+      lowest_yielded, metric_error, yielded_metric_error, largest_speed, largest_excess,
+      end.worst_vertical, largest_change);
+  EXPECT_TRUE(s["converged"].get<bool>());
+  EXPECT_NEAR(s["K0"].get<double>(), kClayK0, 1e-15);
+  EXPECT_GE(start.bands, 15);
+  EXPECT_LE(start.worst_vertical, 0.01);
+  EXPECT_LE(start.worst_horizontal, 0.01);
+  EXPECT_LE(start.worst_zz, 0.01);
+  EXPECT_LE(elastic_pc_error, 1e-12);
+  EXPECT_GT(static_cast<int>(mesh.point_y.size()) - yielded, 100);
+  EXPECT_GT(lowest_yielded, kClayTop - 1.5);
+  EXPECT_LE(metric_error, 1e-12);
+  EXPECT_LE(yielded_metric_error, 1e-6);
+  EXPECT_LT(largest_speed, 1e-3);
+  EXPECT_LT(largest_excess, 3e-3 * kRhoW * kG * kClayTable);
+  EXPECT_LE(end.worst_vertical, 0.01);
+  EXPECT_LT(largest_change, 1e-3);
 }

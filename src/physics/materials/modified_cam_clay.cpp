@@ -285,6 +285,15 @@ double ModifiedCamClay::deviatoric_stress(const Vector3& tau) {
   return std::sqrt(1.5 * sum);
 }
 
+double ModifiedCamClay::ellipse_through(double pressure, double q, double critical_state_ratio) {
+  const double ratio = q / (critical_state_ratio * pressure);
+  return pressure * (1.0 + ratio * ratio);
+}
+
+double ModifiedCamClay::default_K0(double critical_state_ratio) {
+  return 1.0 - 3.0 * critical_state_ratio / (6.0 + critical_state_ratio);
+}
+
 double ModifiedCamClay::yield(const Vector3& tau, double preconsolidation) const {
   const double p = mean_pressure(tau), q = deviatoric_stress(tau);
   return q * q / (critical_state_ratio * critical_state_ratio) + p * (p - preconsolidation);

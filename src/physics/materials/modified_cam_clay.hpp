@@ -2,8 +2,9 @@
 // F = F^e F^p, b^e advanced by the incremental deformation gradient like Drucker-Prager (§7.1),
 // and a return map in principal logarithmic elastic strains with associated flow.
 //
-// Stage 1 of issue 26: the model and its element tests only. It is not yet a member of the
-// Material variant (material.hpp), so no scene can reach it.
+// A member of the Material variant (material.hpp) in the explicit scheme, from a uniform
+// initial.effective_stress or the geostatic stage (app/geostatic.cpp); the implicit scheme
+// refuses it for now.
 //
 // Signs: tau is tension positive (§0). The model works with p' = -tr(tau)/3 (compression
 // positive), q = sqrt(3/2) ||dev tau||, eps_v = eps_1 + eps_2 + eps_3 (ln J, negative in
@@ -91,6 +92,11 @@ struct ModifiedCamClay {
   // p' and q of principal Kirchhoff stresses.
   static double mean_pressure(const std::array<double, 3>& tau);
   static double deviatoric_stress(const std::array<double, 3>& tau);
+  // p'_c of the yield ellipse through (p', q), p' > 0: p' + q^2 / (M^2 p').
+  static double ellipse_through(double mean_pressure, double q, double critical_state_ratio);
+  // The default K0 of the geostatic stage, Jaky's 1 - sin(phi_cs), with the critical-state
+  // friction angle of triaxial compression: sin(phi_cs) = 3 M / (6 + M).
+  static double default_K0(double critical_state_ratio);
   // f(p', q; p'_c) of principal Kirchhoff stresses.
   double yield(const std::array<double, 3>& tau, double preconsolidation) const;
 
