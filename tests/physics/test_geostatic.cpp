@@ -562,7 +562,9 @@ TEST(Geostatic, CamClayColumnHasK0StressesTheOcrOfItsStressAndStaysAtRest) {
                                                std::abs(p.reference_stretch_yy[i] - root.yy),
                                                std::abs(p.reference_stretch_xy[i] - root.xy)});
         // A yielded point's b^e moves a little in the first stress update (f = I) of the
-        // dynamic stage, after the reset: its stress is on the yield surface to round-off.
+        // dynamic stage: the reset keeps its Cauchy stress tau / J with p'_c unchanged, and
+        // where the settling compacted it (J < 1) that lies outside its yield surface, f =
+        // p' p'_c (1 - J) / J^2, which the first return takes back.
         (p.plastic_strain[i] > 0.0 ? yielded_metric_error : metric_error) = std::max(
             p.plastic_strain[i] > 0.0 ? yielded_metric_error : metric_error, stretch_error);
         if (p.plastic_strain[i] > 0.0) {
