@@ -138,4 +138,25 @@ inline NodeGather gather_resultants(const ShapeTable& s, std::size_t a, const do
   return gather_of<true>(s, a, sxx, syy, sxy, p);
 }
 
+// The nodal average of a point field at node a, sum_p N_a(x_p) weighted_p / sum_p N_a(x_p)
+// weight_p with weighted_p = weight_p f_p, gathered over the transpose in point order; 0 where
+// no point weighs.
+inline double nodal_average_of(const ShapeTable& s, std::size_t a, const double* weighted,
+                               const double* weight) {
+  double sum = 0.0, total = 0.0;
+  for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
+    const int e = s.node_entry[k], i = s.node_entry_point[k];
+    sum += s.N[e] * weighted[i];
+    total += s.N[e] * weight[i];
+  }
+  return total > 0.0 ? sum / total : 0.0;
+}
+
+// sum_a N_a(x_p) value_a at point p.
+inline double interpolate_at(const ShapeTable& s, std::size_t p, const double* node_value) {
+  double sum = 0.0;
+  for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) sum += s.N[e] * node_value[s.node[e]];
+  return sum;
+}
+
 }  // namespace otm

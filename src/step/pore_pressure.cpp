@@ -31,25 +31,17 @@ void update_pore_pressure_nodal(Points& points, const ShapeTable& s, const Setti
         -Q * (scratch.delta_ln_J[p] + scratch.delta_div_w[p]) * points.volume[p];
     points.div_w[p] += scratch.delta_div_w[p];
   }
-  // Nodal projection dp_a = sum N dp V / sum N V, gathered over the transpose in point order.
+  // Nodal projection dp_a = sum N dp V / sum N V.
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
-    double weighted = 0.0, weight = 0.0;
-    for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
-      const int e = s.node_entry[k], i = s.node_entry_point[k];
-      weighted += s.N[e] * scratch.pressure_increment_V[i];
-      weight += s.N[e] * points.volume[i];
-    }
-    scratch.node_pressure_increment[a] = weight > 0.0 ? weighted / weight : 0.0;
+    scratch.node_pressure_increment[a] = nodal_average_of(
+        s, static_cast<std::size_t>(a), scratch.pressure_increment_V.data(), points.volume.data());
   }
   // Interpolated back with the same shape functions: dp_p = sum N_a dp_a.
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
-    double dp = 0.0;
-    for (int e = s.offset[p]; e < s.offset[p + 1]; ++e) {
-      dp += s.N[e] * scratch.node_pressure_increment[s.node[e]];
-    }
-    points.pore_pressure[p] += dp;
+    points.pore_pressure[p] +=
+        interpolate_at(s, static_cast<std::size_t>(p), scratch.node_pressure_increment.data());
   }
 }
 

@@ -21,6 +21,7 @@ void Scratch::resize(std::size_t np, std::size_t nn, bool nodal_pressure_smoothi
     node_pressure_increment.assign(nn, 0.0);
   }
   if (volume_smoothing) {
+    start_volume.assign(np, 0.0);
     volume_change_V.assign(np, 0.0);
     node_volume_change.assign(nn, 0.0);
   }

@@ -21,8 +21,9 @@ struct Scratch {
   // Phase 4 with the pressure projection, per point from the step start (before phase 3):
   // alpha, V alpha and V alpha / Q; then V alpha (d ln J + d div w) of the step.
   Array projected_fraction, projection_weight, projection_compliance, projection_strain;
-  // Phase 3 with volume smoothing: point V d ln J, and its nodal projection.
-  Array volume_change_V, node_volume_change;
+  // Phase 3' (volume smoothing): point volumes at the step start, their V d ln J, and its
+  // nodal projection.
+  Array start_volume, volume_change_V, node_volume_change;
   Array plastic_dissipation;  // phase 7: V0 tau : delta eps^p of the step per point [J/m]
 
   // Drag force on the relative flow (x, y) of the current step, for the energy balance.

@@ -12,24 +12,19 @@ void smooth_volume_change(Points& points, const ShapeTable& s, Array& delta_ln_J
   const long nn = static_cast<long>(scratch.node_volume_change.size());
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
-    const double start_volume = points.volume[p] * std::exp(-delta_ln_J[p]);
-    scratch.volume_change_V[p] = delta_ln_J[p] * start_volume;
+    scratch.start_volume[p] = points.volume[p] * std::exp(-delta_ln_J[p]);
+    scratch.volume_change_V[p] = delta_ln_J[p] * scratch.start_volume[p];
   }
 #pragma omp parallel for schedule(static)
   for (long a = 0; a < nn; ++a) {
-    double weighted = 0.0, weight = 0.0;
-    for (int k = s.node_offset[a]; k < s.node_offset[a + 1]; ++k) {
-      const int e = s.node_entry[k], i = s.node_entry_point[k];
-      weighted += s.N[e] * scratch.volume_change_V[i];
-      weight += s.N[e] * points.volume[i] * std::exp(-delta_ln_J[i]);
-    }
-    scratch.node_volume_change[a] = weight > 0.0 ? weighted / weight : 0.0;
+    scratch.node_volume_change[a] =
+        nodal_average_of(s, static_cast<std::size_t>(a), scratch.volume_change_V.data(),
+                         scratch.start_volume.data());
   }
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < np; ++p) {
-    double smoothed = 0.0;
-    for (int e = s.offset[p]; e < s.offset[p + 1]; ++e)
-      smoothed += s.N[e] * scratch.node_volume_change[s.node[e]];
+    const double smoothed =
+        interpolate_at(s, static_cast<std::size_t>(p), scratch.node_volume_change.data());
     // In plane: F_zz = 1, so a factor c on the in-plane part scales J by c^2.
     const double c = std::exp(0.5 * (smoothed - delta_ln_J[p]));
     points.Fxx[p] *= c;

@@ -23,18 +23,8 @@ namespace {
 
 constexpr double kInitialPressure = 1e5, kLambda = 0.1, kKappa = 0.02, kM = 1.0;
 
-struct PointStress {
-  double pressure, q;  // p' and q of the Kirchhoff stress tau' = J sigma' [Pa]
-};
-
-PointStress point_stress(const Points& p, std::size_t i) {
-  const double J = p.J[i];
-  const double t[3] = {J * p.sxx[i], J * p.syy[i], J * p.szz[i]}, txy = J * p.sxy[i];
-  const double mean = (t[0] + t[1] + t[2]) / 3.0;
-  double squares = 2.0 * txy * txy;
-  for (const double v : t) squares += (v - mean) * (v - mean);
-  return {-mean, std::sqrt(1.5 * squares)};
-}
+using test::point_stress;
+using test::PointStress;
 
 struct BlockEnd {
   double smallest_pressure = 1e300, largest_pressure = 0.0;

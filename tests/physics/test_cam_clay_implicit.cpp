@@ -39,18 +39,8 @@ nlohmann::json implicit_block(double ratio) {
   return j;
 }
 
-struct PointStress {
-  double pressure, q;  // p' and q of the Kirchhoff stress tau' = J sigma' [Pa]
-};
-
-PointStress point_stress(const Points& p, std::size_t i) {
-  const double J = p.J[i];
-  const double t[3] = {J * p.sxx[i], J * p.syy[i], J * p.szz[i]}, txy = J * p.sxy[i];
-  const double mean = (t[0] + t[1] + t[2]) / 3.0;
-  double squares = 2.0 * txy * txy;
-  for (const double v : t) squares += (v - mean) * (v - mean);
-  return {-mean, std::sqrt(1.5 * squares)};
-}
+using test::point_stress;
+using test::PointStress;
 
 struct BlockEnd {
   std::vector<PointStress> at_middle, at_end;  // per point, at t = 0.2 s and at the end

@@ -8,9 +8,26 @@
 // nodal residuals at the corners.
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <nlohmann/json.hpp>
 
+#include "core/fields.hpp"
+
 namespace otm::test {
+
+struct PointStress {
+  double pressure, q;  // p' and q of the Kirchhoff stress tau' = J sigma' [Pa]
+};
+
+inline PointStress point_stress(const Points& p, std::size_t i) {
+  const double J = p.J[i];
+  const double t[3] = {J * p.sxx[i], J * p.syy[i], J * p.szz[i]}, txy = J * p.sxy[i];
+  const double mean = (t[0] + t[1] + t[2]) / 3.0;
+  double squares = 2.0 * txy * txy;
+  for (const double v : t) squares += (v - mean) * (v - mean);
+  return {-mean, std::sqrt(1.5 * squares)};
+}
 
 inline nlohmann::json cam_clay_block(double ratio, double velocity, double duration,
                                      double spacing = 0.2) {
