@@ -155,7 +155,7 @@ GeostaticSpec parse_initial_state(const json& j, const Loc& loc, const Scene& s,
     (sloc / "method")
         .fail(
             "\"static\" with soil.model \"modified_cam_clay\" is not yet supported (the "
-            "implicit scheme has no Cam-Clay tangent yet); allowed \"damped\"");
+            "static gravity solve has not been checked with its tangent); allowed \"damped\"");
   if (g.method == M::static_) {
     Obj settling(sj, sloc, {"method", "load_steps"}, "for method \"static\"");
     settling.get("method");
