@@ -416,6 +416,7 @@ Model clay_block(const ClayBranch& branch, bool dry) {
   s.soil.shear_modulus = 3e6;
   s.soil.preconsolidation_pressure = 1e5;
   s.soil.lame_lambda = 1e5 / 0.02 - 2.0 * 3e6 / 3.0;
+  s.soil.reference_pressure = 1e5;  // p'_ref = p'_c0, as the reader sets it
   s.soil.porosity = 0.4;
   s.water.bulk_modulus = 5e7;
   s.has_water = !dry;
