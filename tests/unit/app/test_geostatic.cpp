@@ -13,6 +13,25 @@
 
 namespace otm {
 
+namespace {
+
+// Point i of the 10 m square (top at y = 10, water table at 6 m, mixture density rho): its b^e
+// holds the K0 stress of its overburden; returns sigma'_v.
+double expect_k0_stress(const Model& m, std::size_t i, double K0, double rho) {
+  const Points& p = m.state.points;
+  const double g = 9.81, y = p.y[i];
+  const double vertical = rho * g * (10.0 - y) - 1000.0 * g * std::max(0.0, 6.0 - y);
+  const SymTensor b{p.be_xx[i], p.be_yy[i], p.be_zz[i], p.be_xy[i]};
+  const SymTensor tau = trial_kirchhoff_stress(m.settings.material, Tensor2{}, Tensor2{}, b);
+  EXPECT_NEAR(tau.yy, -vertical, 1e-8 * vertical) << "point " << i;
+  EXPECT_NEAR(tau.xx, -K0 * vertical, 1e-8 * vertical) << "point " << i;
+  EXPECT_NEAR(tau.zz, -K0 * vertical, 1e-8 * vertical) << "point " << i;
+  EXPECT_NEAR(tau.xy, 0.0, 1e-8 * vertical) << "point " << i;
+  return vertical;
+}
+
+}  // namespace
+
 TEST(GeostaticSetUp, K0OfTheSoil) {
   nlohmann::json j = test::drucker_prager_scene();  // phi = 15 degrees
   EXPECT_NEAR(geostatic_K0(test::parse(j)), 1.0 - std::sin(15.0 * M_PI / 180.0), 1e-15);
@@ -60,13 +79,7 @@ TEST(GeostaticSetUp, K0StateFromTheOverburden) {
   const Points& p = m.state.points;
   for (std::size_t i = 0; i < p.count; ++i) {
     const double y = p.y[i];
-    const double vertical = rho * g * (10.0 - y) - 1000.0 * g * std::max(0.0, 6.0 - y);
-    const SymTensor b{p.be_xx[i], p.be_yy[i], p.be_zz[i], p.be_xy[i]};
-    const SymTensor tau = trial_kirchhoff_stress(m.settings.material, Tensor2{}, Tensor2{}, b);
-    EXPECT_NEAR(tau.yy, -vertical, 1e-8 * vertical) << "point " << i;
-    EXPECT_NEAR(tau.xx, -K0 * vertical, 1e-8 * vertical);
-    EXPECT_NEAR(tau.zz, -K0 * vertical, 1e-8 * vertical);
-    EXPECT_NEAR(tau.xy, 0.0, 1e-8 * vertical);
+    expect_k0_stress(m, i, K0, rho);
     EXPECT_NEAR(p.pore_pressure[i], 1000.0 * g * std::max(0.0, 6.0 - y), 1e-9);
   }
 }
@@ -119,13 +132,7 @@ TEST(GeostaticSetUp, CamClayK0StateWithThePreconsolidationOfItsOcr) {
   apply_k0_state(m, scene, top_surface(mesh));
   const Points& p = m.state.points;
   for (std::size_t i = 0; i < p.count; ++i) {
-    const double y = p.y[i];
-    const double vertical = rho * g * (10.0 - y) - 1000.0 * g * std::max(0.0, 6.0 - y);
-    const SymTensor b{p.be_xx[i], p.be_yy[i], p.be_zz[i], p.be_xy[i]};
-    const SymTensor tau = trial_kirchhoff_stress(m.settings.material, Tensor2{}, Tensor2{}, b);
-    EXPECT_NEAR(tau.yy, -vertical, 1e-8 * vertical) << "point " << i;
-    EXPECT_NEAR(tau.xx, -K0 * vertical, 1e-8 * vertical);
-    EXPECT_NEAR(tau.zz, -K0 * vertical, 1e-8 * vertical);
+    const double vertical = expect_k0_stress(m, i, K0, rho);
     EXPECT_NEAR(p.preconsolidation[i], ocr * ellipse(vertical), 1e-12 * ellipse(vertical));
   }
 }

@@ -34,6 +34,7 @@
 
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -46,6 +47,26 @@
 
 namespace otm {
 namespace {
+
+// The nodes' motion at the step start: velocities and accelerations that vary over the block
+// (no relative flow in a dry one), so that every inertia, damping and drag term counts.
+void set_start_motion(Nodes& n, bool dry) {
+  for (std::size_t a = 0; a < n.count; ++a) {
+    n.vx[a] = 0.01 * n.y[a], n.vy[a] = -0.02 * n.x[a];
+    n.ax[a] = 0.3 * n.x[a], n.ay[a] = -0.1;
+    n.wvx[a] = dry ? 0.0 : 1e-3 * n.x[a], n.wvy[a] = dry ? 0.0 : -2e-3 * n.y[a];
+    n.wax[a] = dry ? 0.0 : 0.05, n.way[a] = dry ? 0.0 : -0.02 * n.x[a];
+  }
+}
+
+// Point i's b^e of principal stretches b (in-plane pair, zz) with its in-plane axes at `angle`.
+void set_elastic_b(Points& p, std::size_t i, const std::array<double, 3>& b, double angle) {
+  const double c = std::cos(angle), sn = std::sin(angle);
+  p.be_xx[i] = b[0] * c * c + b[1] * sn * sn;
+  p.be_yy[i] = b[0] * sn * sn + b[1] * c * c;
+  p.be_xy[i] = (b[0] - b[1]) * c * sn;
+  p.be_zz[i] = b[2];
+}
 
 Model deformed_block(SoilSpec::Model model, bool dry, PermeabilityLaw::Type law,
                      double pore_pressure, double gravity, bool consistent) {
@@ -85,13 +106,7 @@ Model deformed_block(SoilSpec::Model model, bool dry, PermeabilityLaw::Type law,
     p.be_xx[i] = b.xx, p.be_yy[i] = b.yy, p.be_xy[i] = b.xy, p.be_zz[i] = 0.97;
     p.pore_pressure[i] = dry ? 0.0 : pore_pressure + pore_pressure / 15.0 * p.x[i];
   }
-  Nodes& n = m.state.nodes;
-  for (std::size_t a = 0; a < n.count; ++a) {
-    n.vx[a] = 0.01 * n.y[a], n.vy[a] = -0.02 * n.x[a];
-    n.ax[a] = 0.3 * n.x[a], n.ay[a] = -0.1;
-    n.wvx[a] = dry ? 0.0 : 1e-3 * n.x[a], n.wvy[a] = dry ? 0.0 : -2e-3 * n.y[a];
-    n.wax[a] = dry ? 0.0 : 0.05, n.way[a] = dry ? 0.0 : -0.02 * n.x[a];
-  }
+  set_start_motion(m.state.nodes, dry);
   return m;
 }
 
@@ -238,23 +253,13 @@ Model plastic_block(const Branch& branch, bool dry, double damping = 0.0) {
   std::array<double, 3> b{};
   for (int a = 0; a < 3; ++a)
     b[a] = std::exp(2.0 * (branch.p / (3.0 * dp.K) + branch.s[a] / (2.0 * dp.G)));
-  const double c = std::cos(branch.angle), sn = std::sin(branch.angle);
   Points& p = m.state.points;
   for (std::size_t i = 0; i < p.count; ++i) {
-    p.be_xx[i] = b[0] * c * c + b[1] * sn * sn;
-    p.be_yy[i] = b[0] * sn * sn + b[1] * c * c;
-    p.be_xy[i] = (b[0] - b[1]) * c * sn;
-    p.be_zz[i] = b[2];
+    set_elastic_b(p, i, b, branch.angle);
     p.cohesion[i] = branch.cohesion;
     p.pore_pressure[i] = dry ? 0.0 : 5e4 + 1e4 * p.x[i];
   }
-  Nodes& n = m.state.nodes;
-  for (std::size_t a = 0; a < n.count; ++a) {
-    n.vx[a] = 0.01 * n.y[a], n.vy[a] = -0.02 * n.x[a];
-    n.ax[a] = 0.3 * n.x[a], n.ay[a] = -0.1;
-    n.wvx[a] = dry ? 0.0 : 1e-3 * n.x[a], n.wvy[a] = dry ? 0.0 : -2e-3 * n.y[a];
-    n.wax[a] = dry ? 0.0 : 0.05, n.way[a] = dry ? 0.0 : -0.02 * n.x[a];
-  }
+  set_start_motion(m.state.nodes, dry);
   return m;
 }
 
@@ -429,23 +434,13 @@ Model clay_block(const ClayBranch& branch, bool dry) {
   std::array<double, 3> b{};
   for (int a = 0; a < 3; ++a)
     b[a] = std::exp(2.0 * (volumetric / 3.0 + branch.s[a] / (2.0 * clay.shear_modulus)));
-  const double c = std::cos(0.3), sn = std::sin(0.3);
   Points& p = m.state.points;
   for (std::size_t i = 0; i < p.count; ++i) {
-    p.be_xx[i] = b[0] * c * c + b[1] * sn * sn;
-    p.be_yy[i] = b[0] * sn * sn + b[1] * c * c;
-    p.be_xy[i] = (b[0] - b[1]) * c * sn;
-    p.be_zz[i] = b[2];
+    set_elastic_b(p, i, b, 0.3);
     p.preconsolidation[i] = branch.preconsolidation;
     p.pore_pressure[i] = dry ? 0.0 : 5e4 + 1e4 * p.x[i];
   }
-  Nodes& n = m.state.nodes;
-  for (std::size_t a = 0; a < n.count; ++a) {
-    n.vx[a] = 0.01 * n.y[a], n.vy[a] = -0.02 * n.x[a];
-    n.ax[a] = 0.3 * n.x[a], n.ay[a] = -0.1;
-    n.wvx[a] = dry ? 0.0 : 1e-3 * n.x[a], n.wvy[a] = dry ? 0.0 : -2e-3 * n.y[a];
-    n.wax[a] = dry ? 0.0 : 0.05, n.way[a] = dry ? 0.0 : -0.02 * n.x[a];
-  }
+  set_start_motion(m.state.nodes, dry);
   return m;
 }
 
